@@ -206,11 +206,8 @@ class TableInfo:
         t = self.data
         axes = ", ".join(f"axis {k + 1}: {len(b)} points [{b[0]:.10g}, {b[-1]:.10g}] {m}"
                          for k, (b, m) in enumerate(zip(t.breakpoints, t.extrapolate)))
-        out = [f"table {t.name}: shape {self.shape}; {axes}"]
-        if t.description:
-            out.append("  " + " ".join(t.description.split()))
-        out.append(f"  source: {t.source or '(none given)'}")
-        return out
+        # the source is a reference id (an identifier); free text (the description) stays out
+        return [f"table {t.name}: shape {self.shape}; {axes}", f"  source: {t.source or '(none given)'}"]
 
 
 class Lowered:
