@@ -1,0 +1,93 @@
+"""Record every bundled aircraft's outputs at random points, in all three back ends.
+
+The architecture issue's safety net: ``tests/test_golden_outputs.py`` compares today's back
+ends with these recordings (interpreter and C to the bit, NumPy to 1e-12).  Re-record only
+when a change is meant to alter numbers, and say so in the commit:
+
+    python tools/record_golden.py
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+GOLDEN = HERE.parent / "tests" / "golden"
+N_POINTS = 240
+SEED = 20261215
+
+
+def points(n: int, m: int, u_min: np.ndarray, u_max: np.ndarray, N: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Random states and controls: half in a flight envelope, half well outside every table."""
+    rng = np.random.default_rng(seed)
+    wide_lo = np.array([5, -0.9, -0.8, -4, -1.7, -4, -3, -3, -3, -1e5, -1e5, -8000] + [-20] * (n - 12))
+    wide_hi = np.array([2500, 1.6, 0.8, 4, 1.7, 4, 3, 3, 3, 1e5, 1e5, 90000] + [130] * (n - 12))
+    env_lo = np.array([200, -0.1, -0.2, -1, -0.5, -3, -1, -1, -1, -1e4, -1e4, 0] + [0] * (n - 12))
+    env_hi = np.array([900, 0.6, 0.2, 1, 0.5, 3, 1, 1, 1, 1e4, 1e4, 40000] + [100] * (n - 12))
+    half = N // 2
+    x = np.vstack([rng.uniform(env_lo, env_hi, (half, n)), rng.uniform(wide_lo, wide_hi, (N - half, n))])
+    span = u_max - u_min
+    u = np.vstack([rng.uniform(u_min, u_max, (half, m)),
+                   rng.uniform(u_min - 0.5 * span - 1, u_max + 0.5 * span + 1, (N - half, m))])
+    return x, u
+
+
+def evaluate_all(name: str, x: np.ndarray, u: np.ndarray) -> dict[str, tuple[np.ndarray, list[str]]]:
+    """Per back end: outputs (N, n_out) in output-name order (NaN rows where a point errs) and
+    the error message of each point ('' where none).  Back ends: the interpreter one point at a
+    time (scalar mode) and all at once (array mode), generated NumPy and generated C."""
+    import acdef
+    from acdef.codegen import backend
+    from acdef.errors import EvaluationError
+
+    plant = acdef.Plant.load(name)
+    out: dict[str, tuple[np.ndarray, list[str]]] = {}
+    names = list(plant.program.outputs)
+    kinds = {"interp": None, "numpy": "numpy", "c": "c"}
+    for kind, be_name in kinds.items():
+        be = None if be_name is None else backend(plant, be_name)
+        vals = np.full((len(x), len(names)), np.nan)
+        errs = []
+        for k in range(len(x)):
+            try:
+                if be is None:
+                    r = plant.evaluate(x[k], u[k])
+                else:
+                    r = be.outputs(x[k], u[k])
+                vals[k] = [float(np.asarray(r[n])) for n in names]
+                errs.append("")
+            except EvaluationError as exc:
+                errs.append(str(exc))
+        out[kind] = (vals, errs)
+    r = plant.evaluate(x, u)  # the interpreter's array mode, the whole batch at once
+    out["interp_array"] = (np.stack([np.broadcast_to(np.asarray(r[n], dtype=float), (len(x),)) for n in names],
+                                    axis=-1), [""] * len(x))
+    return out
+
+
+def main() -> int:
+    import acdef
+
+    GOLDEN.mkdir(parents=True, exist_ok=True)
+    for i, name in enumerate(acdef.build.bundled_names()):
+        plant = acdef.Plant.load(name)
+        x, u = points(plant.n, plant.m, plant.u_min, plant.u_max, N_POINTS, SEED + i)
+        res = evaluate_all(name, x, u)
+        arrays = {"x": x, "u": u}
+        meta = {"outputs": list(plant.program.outputs)}
+        if any(e for _, errs in res.values() for e in errs):
+            raise SystemExit(f"{name}: a recorded point errs; choose points inside every 'error' table axis")
+        for kind, (vals, errs) in res.items():
+            arrays[kind] = vals
+        np.savez_compressed(GOLDEN / f"{name}.npz", **arrays)
+        (GOLDEN / f"{name}.json").write_text(json.dumps(meta, indent=0) + "\n")
+        print(f"{name}: {len(x)} points, {len(meta['outputs'])} outputs")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
