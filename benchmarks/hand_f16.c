@@ -4,7 +4,7 @@
    It is the physical-limit baseline for the generated C in benchmarks/run.py.
 
    Tables, mass and geometry come from f16_tables.h, which benchmarks/run.py writes from the
-   same aircraft-defs/f16.yaml data the generated code uses.  All F-16 grids are uniform, so
+   same acdef/data/aircraft/f16.yaml data the generated code uses.  All F-16 grids are uniform, so
    look-ups compute the interval directly (Stevens & Lewis style) and extrapolate linearly. */
 #include <math.h>
 #include <stddef.h>

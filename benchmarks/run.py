@@ -36,12 +36,12 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from acdef.codegen import cache as cg  # noqa: E402
-from acdef.codegen import generate_c  # noqa: E402
-from acdef.integrate import integrate  # noqa: E402
-from acdef.plant import Plant  # noqa: E402
-from acdef.simulate import control_function  # noqa: E402
-from acdef.trim import trim  # noqa: E402
+from acdef.backends import cache as cg  # noqa: E402
+from acdef.backends import generate_c  # noqa: E402
+from acdef.dynamics.integrate import integrate  # noqa: E402
+from acdef.dynamics.plant import Plant  # noqa: E402
+from acdef.dynamics.simulate import control_function  # noqa: E402
+from acdef.dynamics.trim import trim  # noqa: E402
 
 
 def best(fn, number: int, repeat: int) -> float:
@@ -86,7 +86,7 @@ AXES = {"CX0": ("alpha", "de"), "Cm0": ("alpha", "de"), "CZ0": ("alpha",), "Cl0"
 def tables_header(pl: Plant) -> str:
     import math
 
-    from acdef.eom import THETA_GAP
+    from acdef.compile.eom import THETA_GAP
 
     ac = pl.built.aircraft
     out = ["/* f16_tables.h -- written by benchmarks/run.py from the acdef F-16 model (do not edit) */",
@@ -353,7 +353,7 @@ def daveml_import() -> dict:
     dml = Path(__file__).resolve().parents[2] / "shared" / "reference" / "hl20" / "HL20_aero.dml"
     if not dml.is_file():
         return {"daveml_import_hl20_s": None, "daveml_reason": f"{dml} not found"}
-    from acdef.daveml import import_daveml, write_import
+    from acdef.interop.daveml import import_daveml, write_import
 
     t0 = time.perf_counter()
     res = import_daveml([str(dml)])

@@ -5,11 +5,12 @@ import math
 import numpy as np
 import pytest
 
-from acdef import build, inputs
-from acdef.checks import run_checks
-from acdef.plant import Plant
-from acdef.simulate import simulate
-from acdef.trim import trim
+from acdef.compile import build
+from acdef.dynamics import inputs
+from acdef.dynamics.checkcases import run_checks
+from acdef.dynamics.plant import Plant
+from acdef.dynamics.simulate import simulate
+from acdef.dynamics.trim import trim
 
 
 @pytest.mark.parametrize("name", build.bundled_names())

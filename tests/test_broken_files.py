@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from acdef import build
+from acdef.compile import build
 from acdef.errors import ModelError
 
 from conftest import MINI, MINI_ENGINE
@@ -107,7 +107,7 @@ def test_cli_validate_broken_file_no_traceback(tmp_path):
 
 
 def test_bad_check_names_are_located(tmp_path):
-    from acdef.checks import run_checks
+    from acdef.dynamics.checkcases import run_checks
 
     (tmp_path / "mini-engine.yaml").write_text(MINI_ENGINE)
     p = tmp_path / "c.yaml"

@@ -37,7 +37,7 @@ def test_info_states_controls_in_order_with_path():
 def test_validate_bundled_exit_zero():
     import glob
 
-    from acdef.build import bundled_dir
+    from acdef.compile.build import bundled_dir
 
     files = sorted(glob.glob(str(bundled_dir() / "*.yaml")))
     r = run("validate", *files)
@@ -186,7 +186,7 @@ def test_set_changes_the_model():
 
 
 def test_every_option_is_documented():
-    from acdef.cli import make_parser
+    from acdef.cli.main import make_parser
 
     ap = make_parser()
     sub = next(a for a in ap._actions if a.__class__.__name__ == "_SubParsersAction")

@@ -29,14 +29,14 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from acdef import build
-from acdef.codegen import cache as cg_cache
-from acdef.codegen import generate_c, generate_numpy, spec_of, write
+from acdef.compile import build
+from acdef.backends import cache as cg_cache
+from acdef.backends import generate_c, generate_numpy, spec_of, write
 from acdef.errors import EvaluationError
-from acdef.integrate import METHODS, integrate
-from acdef.interp import Interpreter
-from acdef.plant import Plant
-from acdef.simulate import control_function, simulate
+from acdef.dynamics.integrate import METHODS, integrate
+from acdef.backends.interp import Interpreter
+from acdef.dynamics.plant import Plant
+from acdef.dynamics.simulate import control_function, simulate
 
 RTOL = 1e-12  # agreement of one evaluation
 TRAJ_TOL = 1e-9  # agreement of 10 s trajectories (relative to max(|x|, 1))
@@ -297,7 +297,7 @@ def test_nan_and_inf_inputs(models):
 # -- trajectories --------------------------------------------------------------------------------
 
 def _start(pl: Plant):
-    from acdef.trim import trim
+    from acdef.dynamics.trim import trim
 
     try:
         res = trim(pl)
@@ -508,8 +508,8 @@ def test_cache_hit_and_concurrent_builds(tmp_path):
     env = dict(os.environ, XDG_CACHE_HOME=str(tmp_path))
     code = textwrap.dedent("""
         import numpy as np
-        from acdef.codegen.cache import CBackend
-        from acdef.plant import Plant
+        from acdef.backends.cache import CBackend
+        from acdef.dynamics.plant import Plant
         pl = Plant.load("f16")
         b = CBackend(pl)
         print(b.library_path, float(b.deriv(pl.default_x(), pl.default_u())[0]))
@@ -562,7 +562,7 @@ def test_a_compiler_that_fails_also_falls_back_to_numpy(monkeypatch, capsys, cac
 
 
 def test_cli_codegen_and_sim_backends(tmp_path, cache_home):
-    from acdef.cli import main
+    from acdef.cli.main import main
 
     assert main(["codegen", "f16", "--target", "c", "-o", str(tmp_path / "gen")]) == 0
     assert sorted(p.name for p in (tmp_path / "gen").iterdir()) == ["acdef_f16.c", "acdef_f16.h"]

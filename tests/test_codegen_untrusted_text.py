@@ -19,10 +19,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from acdef import build
-from acdef.codegen import cache as cg_cache
-from acdef.codegen import generate_c, generate_numpy, spec_of
-from acdef.codegen.text import c_str, comment, py_str
+from acdef.compile import build
+from acdef.backends import cache as cg_cache
+from acdef.backends import generate_c, generate_numpy, spec_of
+from acdef.backends.text import c_str, comment, py_str
 from conftest import MINI, MINI_ENGINE
 
 NASTY = ['"""', "'''", "*/", "/*", "//", "\\", "\\N", "\\x1", "\x00", "\n", "\r", "\x0c", "\x1b[2J", "??/",

@@ -12,14 +12,14 @@ import numpy as np
 import pytest
 import yaml
 
-from acdef import build
-from acdef.checks import run_checks
-from acdef.cli import main
-from acdef.daveml import DirectEvaluator, export_daveml, import_daveml, parse_davefunc, validate_dtd, write_import
-from acdef.daveml import mathml as M
+from acdef.compile import build
+from acdef.dynamics.checkcases import run_checks
+from acdef.cli.main import main
+from acdef.interop.daveml import DirectEvaluator, export_daveml, import_daveml, parse_davefunc, validate_dtd, write_import
+from acdef.interop.daveml import mathml as M
 from acdef.errors import ModelError
-from acdef.interp import Interpreter
-from acdef.plant import Plant
+from acdef.backends.interp import Interpreter
+from acdef.dynamics.plant import Plant
 
 REF = Path(__file__).resolve().parents[2] / "shared" / "reference"  # shared/ beside the repository
 F16 = REF / "f16"
@@ -387,12 +387,12 @@ def test_f16_daveml_is_what_the_importer_writes_today(tmp_path):
     eng = tmp_path / "daveml" / "f16-daveml-engine.yaml"
     eng.parent.mkdir()
     args = [str(F16 / n) for n in ("F16_aero.dml", "F16_prop.dml", "F16_inertia.dml")]
-    rc = main(["import-daveml", *args, "--overlay", str(ROOT / "aircraft-defs/daveml/f16-overlay.yaml"),
+    rc = main(["import-daveml", *args, "--overlay", str(ROOT / "acdef/data/aircraft/daveml/f16-overlay.yaml"),
                "-o", str(out), "--engine-out", str(eng)])
     assert rc == 0
     strip = lambda t: "\n".join(t.splitlines()[1:])  # noqa: E731  (first line: the schema path, relative)
-    assert strip(out.read_text()) == strip((ROOT / "aircraft-defs/f16-daveml.yaml").read_text())
-    assert strip(eng.read_text()) == strip((ROOT / "aircraft-defs/daveml/f16-daveml-engine.yaml").read_text())
+    assert strip(out.read_text()) == strip((ROOT / "acdef/data/aircraft/f16-daveml.yaml").read_text())
+    assert strip(eng.read_text()) == strip((ROOT / "acdef/data/aircraft/daveml/f16-daveml-engine.yaml").read_text())
 
 
 def test_f16_daveml_matches_f16_yaml_inside_the_data():
@@ -588,7 +588,7 @@ def _lxml_valid(path: Path) -> bool:
 
     from lxml import etree
 
-    from acdef.daveml.exporter import MATHML_ELEMENTS
+    from acdef.interop.daveml.exporter import MATHML_ELEMENTS
 
     stub = []
     for tag, attrs in MATHML_ELEMENTS.items():
@@ -634,7 +634,7 @@ def test_cli_import_and_export(tmp_path, capsys):
 
 @needs_ref
 def test_import_reports_the_files_own_failing_check_cases(tmp_path):
-    from acdef.cli import main
+    from acdef.cli.main import main
 
     bad = tmp_path / "bad.dml"
     text = (F16 / "F16_aero.dml").read_text()
@@ -644,7 +644,7 @@ def test_import_reports_the_files_own_failing_check_cases(tmp_path):
 
 @needs_ref
 def test_the_same_file_twice_is_an_error(tmp_path):
-    from acdef.cli import main
+    from acdef.cli.main import main
 
     f = str(F16 / "F16_aero.dml")
     assert main(["import-daveml", f, f, "-o", str(tmp_path / "x.yaml")]) == 1

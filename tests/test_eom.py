@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from acdef.eom import G0, inertia_constants
-from acdef.plant import Plant
+from acdef.compile.eom import G0, inertia_constants
+from acdef.dynamics.plant import Plant
 
 
 def rho_ref(h):  # eq. (12), written out here independently

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from acdef.integrate import AB3, EULER, METHODS, RK2, RK4, integrate
+from acdef.dynamics.integrate import AB3, EULER, METHODS, RK2, RK4, integrate
 
 W = 2.0
 

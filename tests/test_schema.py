@@ -6,8 +6,8 @@ import jsonschema
 import pytest
 import yaml
 
-from acdef.build import bundled_dir
-from acdef.schema_gen import FILES, SCHEMA_DIR, render
+from acdef.compile.build import bundled_dir
+from acdef.format.schema import FILES, SCHEMA_DIR, render
 
 BUNDLED = sorted(bundled_dir().glob("*.yaml"))
 
@@ -15,7 +15,7 @@ BUNDLED = sorted(bundled_dir().glob("*.yaml"))
 @pytest.mark.parametrize("kind", list(FILES))
 def test_committed_schema_has_not_drifted(kind):
     committed = (SCHEMA_DIR / FILES[kind]).read_text()
-    assert committed == render(kind), "run: python -m acdef.schema_gen"
+    assert committed == render(kind), "run: python -m acdef.format.schema"
 
 
 @pytest.mark.parametrize("path", BUNDLED + sorted((bundled_dir() / "engines").glob("*.yaml")), ids=lambda p: p.name)
@@ -41,7 +41,7 @@ def test_bundled_aircraft_ship_in_the_installed_package(tmp_path):
     import subprocess
     import sys
 
-    code = ("import acdef.aircraft_defs as p, json, pathlib; d = pathlib.Path(p.__path__[0]);"
+    code = ("import acdef.data as p, json, pathlib; d = pathlib.Path(p.__path__[0]);"
             "print(json.dumps(sorted(x.name for x in d.rglob('*.yaml'))))")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path)
     assert r.returncode == 0, r.stderr

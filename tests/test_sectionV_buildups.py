@@ -20,8 +20,8 @@ ALL NUMBERS IN TABLES AND POLYNOMIALS ARE DUMMIES made here (each table is an ex
 its arguments, so multilinear interpolation reproduces it exactly and the tests can predict the
 build-up's output by hand); geometry is dummy too.  Only the structure, control limits, mass
 properties, reference c.g., engine laws and the constants printed inside the equations come from
-the spec.  Each model is loaded through the real front end (``acdef.build.load``), evaluated by
-``acdef.plant.Plant``, and checked for: finite outputs and derivatives, exactly the input
+the spec.  Each model is loaded through the real front end (``acdef.compile.build.load``), evaluated by
+``acdef.dynamics.plant.Plant``, and checked for: finite outputs and derivatives, exactly the input
 dependencies the spec's equations imply (a walk of the IR graph), the c.g. corrections, and
 aircraft-specific couplings (F-14 spoiler with Mach efficiency, X-31 canard, A-7 left/right
 aileron signs, FASER thrust-dependent tables and CL as a table argument, ...).
@@ -38,9 +38,9 @@ import numpy as np
 import pytest
 import yaml
 
-from acdef import build
+from acdef.compile import build
 from acdef.errors import ModelError
-from acdef.plant import Plant
+from acdef.dynamics.plant import Plant
 
 RAD = math.pi / 180.0
 

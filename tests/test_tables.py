@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 from scipy.interpolate import RegularGridInterpolator
 
 from acdef.errors import EvaluationError
-from acdef.interp import prepare_table, table_array, table_scalar
+from acdef.backends.interp import prepare_table, table_array, table_scalar
 from acdef.ir import TableData
 
 

@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from acdef.linearize import LinearModel, linearize, partitions, perturbations
-from acdef.plant import Plant
-from acdef.trim import trim
+from acdef.dynamics.linearize import LinearModel, linearize, partitions, perturbations
+from acdef.dynamics.plant import Plant
+from acdef.dynamics.trim import trim
 
 
 @pytest.fixture(scope="module")

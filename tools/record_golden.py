@@ -41,7 +41,7 @@ def evaluate_all(name: str, x: np.ndarray, u: np.ndarray) -> dict[str, tuple[np.
     the error message of each point ('' where none).  Back ends: the interpreter one point at a
     time (scalar mode) and all at once (array mode), generated NumPy and generated C."""
     import acdef
-    from acdef.codegen import backend
+    from acdef.backends import backend
     from acdef.errors import EvaluationError
 
     plant = acdef.Plant.load(name)
@@ -73,7 +73,7 @@ def main() -> int:
     import acdef
 
     GOLDEN.mkdir(parents=True, exist_ok=True)
-    for i, name in enumerate(acdef.build.bundled_names()):
+    for i, name in enumerate(acdef.compile.build.bundled_names()):
         plant = acdef.Plant.load(name)
         x, u = points(plant.n, plant.m, plant.u_min, plant.u_max, N_POINTS, SEED + i)
         res = evaluate_all(name, x, u)

@@ -1,0 +1,65 @@
+"""Back ends: the reference interpreter and the generated NumPy and C, behind one interface.
+
+:mod:`acdef.backends.interp` evaluates the IR node by node; :mod:`acdef.backends.lower` holds what
+both generators share (names, table look-up plan, literals); :mod:`acdef.backends.numpy_gen` and
+:mod:`acdef.backends.c_gen` spell statements; :mod:`acdef.backends.cache` compiles on demand.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, spec_of
+
+
+def generate_numpy(model: Any) -> str:
+    """Source of a self-contained NumPy module (imports only numpy) for the model."""
+    from acdef.backends.numpy_gen import generate
+
+    return generate(spec_of(model))
+
+
+def generate_c(model: Any) -> tuple[str, str]:
+    """(header, source) of the C99 back end; the header is ``acdef_<stem>.h``."""
+    from acdef.backends.c_gen import generate
+
+    return generate(spec_of(model))
+
+
+def write(model: Any, target: str, outdir: str | Path) -> list[Path]:
+    """Write the generated files for ``target`` ("numpy" or "c") into ``outdir``; returns the paths."""
+    from acdef.dynamics.simulate import atomic_write
+
+    spec = spec_of(model)
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    base = f"acdef_{spec.stem}"
+    if target == "numpy":
+        files = {f"{base}.py": generate_numpy(spec)}
+    elif target == "c":
+        h, c = generate_c(spec)
+        files = {f"{base}.h": h, f"{base}.c": c}
+    else:
+        raise ValueError(f"unknown target '{target}' (choose numpy or c)")
+    out = []
+    for name, text in files.items():
+        atomic_write(outdir / name, text.encode())
+        out.append(outdir / name)
+    return out
+
+
+def backend(model: Any, name: str, outputs: list[str] | None = None):
+    """A compiled back end ("numpy" or "c") for the model, or ``None`` for "interp".
+
+    The object has ``run(values)`` like :class:`acdef.backends.interp.Interpreter` (``outputs`` default:
+    the state derivatives), ``deriv(x, u)`` (also its ``__call__``, so it can be passed as
+    ``simulate(..., deriv=...)``) and ``integrate(x0, t, U, method)`` (whole trajectory; C for "c").
+    "c" falls back to "numpy", with one warning on stderr, when no C compiler is found.
+    """
+    from acdef.backends.cache import get_backend
+
+    return get_backend(model, name, outputs)
+
+
+__all__ = ["GENERATOR_VERSION", "ModelSpec", "spec_of", "generate_numpy", "generate_c", "write", "backend"]

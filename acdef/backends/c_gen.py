@@ -1,0 +1,571 @@
+"""C99 back end: ``acdef_<stem>.h`` + ``acdef_<stem>.c``, no dependency beyond libm.
+
+The source evaluates the IR as straight-line code, one ``const double`` per materialised
+node (unused nodes are skipped), with the tables as ``static const`` arrays.  Operations
+follow :mod:`acdef.backends.interp`'s scalar mode (libm, as Python's :mod:`math`), so a single state
+agrees with ``Interpreter.run`` on floats to the last bit or so.  Table look-ups share the
+interval search of every (breakpoints, argument) pair; on uniform grids the index is
+computed and corrected by one comparison, which gives exactly ``searchsorted``'s interval.
+
+Exported (``P`` = ``acdef_<stem>``): ``P_deriv`` / ``P_deriv_n`` (one / N states),
+``P_eval`` / ``P_eval_n`` (every named output), ``P_integrate`` / ``P_integrate_n`` (whole
+trajectories with a control time history; euler, rk2, rk4, ab3 as :mod:`acdef.dynamics.integrate`,
+controls saturated and interpolated at the stage times as :mod:`acdef.dynamics.simulate`).  Every
+function returns 0, or ``1 + 16 * table + axis`` when a table axis with ``extrapolate: error``
+is evaluated outside its breakpoints.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from acdef import __version__
+from acdef.dynamics.integrate import METHODS, AdamsBashforth, Tableau
+from acdef.backends.lower import GENERATOR_VERSION, BodyEmitter, Lowered, ModelSpec, strip_parens
+from acdef.backends.text import c_str, comment
+
+INLINE_LIMIT = 80
+
+_BIN = {"add": "+", "sub": "-", "mul": "*", "div": "/"}
+_CMP = {"lt": "<", "le": "<=", "gt": ">", "ge": ">=", "eq": "==", "ne": "!="}
+_FUN = {"pow": "pow", "abs": "fabs", "sign": "acdef_sign", "min": "acdef_min", "max": "acdef_max",
+        "sqrt": "sqrt", "exp": "exp", "log": "log", "log10": "log10", "sin": "sin", "cos": "cos", "tan": "tan",
+        "asin": "asin", "acos": "acos", "atan": "atan", "atan2": "atan2", "floor": "floor", "ceil": "ceil"}
+
+_HELPERS = {
+    "acdef_sign": """/* sign(0) = 0, sign(NaN) = NaN, as acdef.interp */
+static inline double acdef_sign(double a)
+{
+    return a > 0.0 ? 1.0 : (a < 0.0 ? -1.0 : (a == 0.0 ? 0.0 : a));
+}""",
+    "acdef_min": """/* fmin: the other argument when one is NaN */
+static inline double acdef_min(double a, double b)
+{
+    return a != a ? b : (b != b ? a : (a < b ? a : b));
+}""",
+    "acdef_max": """/* fmax: the other argument when one is NaN */
+static inline double acdef_max(double a, double b)
+{
+    return a != a ? b : (b != b ? a : (a > b ? a : b));
+}""",
+    "find_uniform": """/* clip(searchsorted(bp, x, 'right') - 1, 0, n - 2) on a (nearly) uniform grid x0 + k h:
+   the guess (x - x0) / h is within one interval of the answer, one comparison corrects it */
+static inline int find_uniform(const double *bp, int n, double x0, double h, double x)
+{
+    double s = (x - x0) / h;
+    int i;
+    if (s != s)
+        return n - 2;
+    if (s < 0.0)
+        s = 0.0;
+    else if (s > (double)(n - 2))
+        s = (double)(n - 2);
+    i = (int)s;
+    if (bp[i] > x) {
+        if (i > 0)
+            i--;
+    } else if (i < n - 2 && bp[i + 1] <= x) {
+        i++;
+    }
+    return i;
+}""",
+    "find_bisect": """/* clip(searchsorted(bp, x, 'right') - 1, 0, n - 2) by bisection */
+static inline int find_bisect(const double *bp, int n, double x)
+{
+    int lo = 0, hi = n;
+    while (lo < hi) {
+        int mid = (lo + hi) / 2;
+        if (x < bp[mid])
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    lo -= 1;
+    return lo < 0 ? 0 : (lo > n - 2 ? n - 2 : lo);
+}""",
+}
+
+
+def lit(v: float) -> str:
+    """A C double literal that reads back as exactly ``v``."""
+    v = float(v)
+    if math.isnan(v):
+        return "NAN"
+    if math.isinf(v):
+        return "INFINITY" if v > 0 else "(-INFINITY)"
+    s = repr(v)  # shortest round-trip form: 0.5, 1e-05, 1e+16 are all C double literals
+    return f"({s})" if s.startswith("-") else s
+
+
+def _array(name: str, values: np.ndarray) -> list[str]:
+    vals = [lit(v) for v in np.asarray(values, dtype=float).ravel()]
+    lines, cur = [], ""
+    for s in vals:
+        piece = s + ", "
+        if len(cur) + len(piece) > 96:
+            lines.append("    " + cur.rstrip())
+            cur = ""
+        cur += piece
+    if cur:
+        lines.append("    " + cur.rstrip().rstrip(","))
+    return [f"static const double {name}[{len(vals)}] = {{"] + lines + ["};"]
+
+
+class _CBody(BodyEmitter):
+    """Straight-line C for one set of roots; ``input_expr(k)`` reads program input k."""
+
+    TRUE, FALSE, NONZERO = "1", "0", "({} != 0.0)"
+    INLINE_LIMIT = INLINE_LIMIT
+
+    def __init__(self, low: Lowered, roots: list[int], input_expr, helpers: set[str]):
+        self.helpers = helpers
+        self.input_expr = input_expr
+        super().__init__(low, roots)
+
+    def lit(self, v: float) -> str:
+        return lit(v)
+
+    def load(self, name: str, k: int) -> str:
+        return f"const double {name} = {self.input_expr(k)};"
+
+    def assign(self, name: str, expr: str) -> str:
+        return f"const double {name} = {expr};"
+
+    def _op(self, op: str, a: tuple[int, ...]) -> tuple[str, str | None]:
+        if op in _BIN:
+            return f"({self.f(a[0])} {_BIN[op]} {self.f(a[1])})", None
+        if op == "neg":
+            return f"(-{self.f(a[0])})", None
+        if op in _CMP:
+            be = f"({self.f(a[0])} {_CMP[op]} {self.f(a[1])})"
+            return f"({be} ? 1.0 : 0.0)", be
+        if op in ("and", "or"):
+            be = f"({self.b(a[0])} {'&&' if op == 'and' else '||'} {self.b(a[1])})"
+            return f"({be} ? 1.0 : 0.0)", be
+        if op == "not":
+            be = f"(!{self.b(a[0])})"
+            return f"({be} ? 1.0 : 0.0)", be
+        if op == "where":
+            return f"({self.b(a[0])} ? {self.f(a[1])} : {self.f(a[2])})", None
+        fn = _FUN[op]
+        if fn.startswith("acdef_"):
+            self.helpers.add(fn)
+        return f"{fn}({', '.join(self.f(j) for j in a)})", None
+
+    def _table(self, i: int) -> None:
+        low, prog = self.low, self.prog
+        n = prog.nodes[i]
+        ti = int(n.value)
+        info = low.tables[ti]
+        t = info.data
+        axes = low.table_axes[i]
+        name = low.var(i)
+        L = self.lines
+        L.append("/* " + comment(f"{name} = {t.name}({', '.join(self.f(a) for a in n.args)})") + " */")
+        fr = []
+        for k, ax in enumerate(axes):
+            x = self.f(ax.arg)
+            bs = ax.bp
+            if id(ax) not in self.done_axes:
+                self.done_axes.add(id(ax))
+                uni = bs.uniform
+                if uni is not None:
+                    self.helpers.add("find_uniform")
+                    L.append(f"const int {ax.index_var} = find_uniform({bs.ident}, {bs.n}, {lit(uni[0])},"
+                             f" {lit(uni[1])}, {x});")
+                else:
+                    self.helpers.add("find_bisect")
+                    L.append(f"const int {ax.index_var} = find_bisect({bs.ident}, {bs.n}, {x});")
+                L.append(f"const double {ax.frac_var} = ({x} - {bs.ident}[{ax.index_var}])"
+                         f" / {bs.ident}_D[{ax.index_var}];")
+            if t.extrapolate[k] == "clamp":
+                if id(ax) not in self.done_clamp:
+                    self.done_clamp.add(id(ax))
+                    f0 = ax.frac_var
+                    L.append(f"const double {ax.clamp_var} = {f0} < 0.0 ? 0.0 : ({f0} > 1.0 ? 1.0 : {f0});")
+                fr.append(ax.clamp_var)
+            else:
+                fr.append(ax.frac_var)
+        strides = info.strides
+        d = len(axes)
+        if d == 1:
+            kv = axes[0].index_var
+        else:
+            key = (tuple(ax.index_var for ax in axes), tuple(strides))
+            kv = self.kvars.get(key)
+            if kv is None:
+                kv = self.kvars[key] = self.namer("k_" + "_".join(ax.index_var[2:] for ax in axes))
+                terms = [f"{ax.index_var} * {s}" if s != 1 else ax.index_var for ax, s in zip(axes, strides)]
+                L.append(f"const int {kv} = {' + '.join(terms)};")
+        V, D = info.ident, f"{info.ident}_D"
+        inner: list[str] = []
+        counter = [0]
+
+        def at(off: int) -> str:
+            return kv if off == 0 else f"{kv} + {off}"
+
+        def blend(level: int, off: int) -> str:
+            if level == d - 1:
+                ix = at(off)
+                return f"{V}[{ix}] + {fr[level]} * {D}[{ix}]"
+            names = []
+            for o in (off, off + strides[level]):
+                e = blend(level + 1, o)
+                c = f"c{counter[0]}"
+                counter[0] += 1
+                inner.append(f"const double {c} = {e};")
+                names.append(c)
+            lo, hi = names
+            return f"{lo} + {fr[level]} * ({hi} - {lo})"
+
+        result = blend(0, 0)
+        # extrapolate: error -- as the interpreter's scalar mode, axis by axis: a NaN argument gives
+        # NaN (and stops the checks), an argument outside the breakpoints is an error
+        checks = []
+        last_err = max((k for k, m in enumerate(t.extrapolate) if m == "error"), default=-1)
+        for k in range(last_err + 1):
+            x = self.f(axes[k].arg)
+            checks.append(("nan", x, k))
+            if t.extrapolate[k] == "error":
+                b = axes[k].bp.values
+                checks.append(("err", f"{x} < {lit(b[0])} || {x} > {lit(b[-1])}", k))
+        if not checks and not inner:
+            L.append(f"const double {name} = {result};")
+        elif not checks:
+            L.append(f"double {name};")
+            L.append("{")
+            L += ["    " + s for s in inner]
+            L.append(f"    {name} = {result};")
+            L.append("}")
+        else:
+            L.append(f"double {name};")
+            first = True
+            for kind, cond, k in checks:
+                kw = "if" if first else "} else if"
+                first = False
+                if kind == "nan":
+                    L += [f"{kw} ({cond} != {cond}) {{", f"    {name} = NAN;"]
+                else:
+                    L += [f"{kw} ({cond}) {{", f"    return {1 + 16 * ti + k}; /* " + comment(f"{t.name} axis {k + 1}: error") + " */"]
+            L.append("} else {")
+            L += ["    " + s for s in inner]
+            L.append(f"    {name} = {result};")
+            L.append("}")
+        self.rep[i] = name
+
+
+def _integrators(P: str, nx: int, nu: int) -> list[str]:
+    """Tableaux from acdef.integrate.METHODS and the fixed-step drivers."""
+    rk = [(name, m) for name, m in METHODS.items() if isinstance(m, Tableau)]
+    smax = max(len(m.c) for _, m in rk)
+    ab = [(name, m) for name, m in METHODS.items() if isinstance(m, AdamsBashforth)]
+    amax = max([len(m.beta) for _, m in ab], default=1)
+    L = ["/* -- integrators: the tableaux of acdef.dynamics.integrate.METHODS ------------------------------ */", "",
+         "typedef struct {", "    int stages;", f"    double a[{smax}][{smax}];", f"    double b[{smax}];",
+         f"    double c[{smax}];", "} rk_tableau;", "",
+         "typedef struct {", "    int steps;", f"    double beta[{amax}];", "    int starter; /* method id */",
+         "} ab_method;", ""]
+    ids = {name: k for k, name in enumerate(METHODS)}
+    L.append("/* method id -> Runge-Kutta tableau (stages 0 for a multistep method) */")
+    L.append(f"static const rk_tableau RK[{len(METHODS)}] = {{")
+    for name, m in METHODS.items():
+        if isinstance(m, Tableau):
+            rows = []
+            for i in range(smax):
+                row = list(m.a[i]) if i < len(m.a) else []
+                row = row + [0.0] * (smax - len(row))
+                rows.append("{" + ", ".join(lit(v) for v in row) + "}")
+            pad = lambda v: list(v) + [0.0] * (smax - len(v))  # noqa: E731
+            L.append(f"    /* {name} */ {{{len(m.c)}, {{{', '.join(rows)}}},")
+            L.append(f"        {{{', '.join(lit(v) for v in pad(m.b))}}}, {{{', '.join(lit(v) for v in pad(m.c))}}}}},")
+        else:
+            L.append(f"    /* {name} */ {{0, {{{{0.0}}}}, {{0.0}}, {{0.0}}}},")
+    L.append("};")
+    L.append("/* method id -> Adams-Bashforth coefficients (steps 0 for a Runge-Kutta method) */")
+    L.append(f"static const ab_method AB[{len(METHODS)}] = {{")
+    for name, m in METHODS.items():
+        if isinstance(m, AdamsBashforth):
+            beta = list(m.beta) + [0.0] * (amax - len(m.beta))
+            L.append(f"    /* {name} */ {{{len(m.beta)}, {{{', '.join(lit(v) for v in beta)}}},"
+                     f" {ids[m.starter.name]}}},")
+        else:
+            L.append(f"    /* {name} */ {{0, {{0.0}}, 0}},")
+    L.append("};")
+    L += [f"""
+static const double U_MIN[{nu}] = {{{{U_MIN}}}};
+static const double U_MAX[{nu}] = {{{{U_MAX}}}};
+
+/* u(tt): the samples U (K x NU) saturated to U_MIN..U_MAX, linearly interpolated in t, held
+   beyond the ends -- acdef.dynamics.simulate.control_function applied to plant.saturate(U) */
+static void control_at(size_t K, const double *t, const double *U, double tt, size_t hint, double *u)
+{{
+    size_t lo = 0, hi = K, k, j;
+    double f;
+    if (hint < K && t[hint] <= tt) {{ /* sorted t, t[hint] <= tt: scan forward from hint */
+        lo = hint + 1;
+        while (lo < K && t[lo] <= tt)
+            lo++;
+    }} else {{
+        while (lo < hi) {{ /* lo = searchsorted(t, tt, 'right') */
+            size_t mid = (lo + hi) / 2;
+            if (tt < t[mid])
+                hi = mid;
+            else
+                lo = mid + 1;
+        }}
+    }}
+    if (lo == 0 || lo >= K) {{
+        const double *row = lo == 0 ? U : U + (K - 1) * NU;
+        for (j = 0; j < NU; j++)
+            u[j] = row[j] < U_MIN[j] ? U_MIN[j] : (row[j] > U_MAX[j] ? U_MAX[j] : row[j]);
+        return;
+    }}
+    k = lo - 1;
+    f = (tt - t[k]) / (t[k + 1] - t[k]);
+    for (j = 0; j < NU; j++) {{
+        double a = U[k * NU + j], b = U[(k + 1) * NU + j];
+        a = a < U_MIN[j] ? U_MIN[j] : (a > U_MAX[j] ? U_MAX[j] : a);
+        b = b < U_MIN[j] ? U_MIN[j] : (b > U_MAX[j] ? U_MAX[j] : b);
+        u[j] = f <= 1e-12 ? a : a + f * (b - a);
+    }}
+}}
+
+/* one explicit Runge-Kutta step (acdef.dynamics.integrate.rk_step); k[0] is f at the start */
+static int rk_step(const rk_tableau *tab, size_t K, const double *t, const double *U, size_t hint,
+                   const double *x, double tk, double dt, double *xn, double k[][NX])
+{{
+    double xi[NX], ui[NU];
+    int i, j, st;
+    size_t q;
+    for (i = 0; i < tab->stages; i++) {{
+        for (q = 0; q < NX; q++)
+            xi[q] = x[q];
+        for (j = 0; j < i; j++) {{
+            if (tab->a[i][j] != 0.0) {{
+                const double h = dt * tab->a[i][j];
+                for (q = 0; q < NX; q++)
+                    xi[q] = xi[q] + h * k[j][q];
+            }}
+        }}
+        control_at(K, t, U, tk + tab->c[i] * dt, hint, ui);
+        st = xdot_impl(xi, ui, k[i]);
+        if (st)
+            return st;
+    }}
+    for (q = 0; q < NX; q++)
+        xn[q] = x[q];
+    for (i = 0; i < tab->stages; i++) {{
+        if (tab->b[i] != 0.0) {{
+            const double h = dt * tab->b[i];
+            for (q = 0; q < NX; q++)
+                xn[q] = xn[q] + h * k[i][q];
+        }}
+    }}
+    return 0;
+}}
+
+/* acdef.dynamics.integrate.integrate: row k of the trajectory at X + k * stride */
+static int integrate_impl(int method, size_t K, const double *t, const double *U, const double *x0,
+                          double *X, size_t stride)
+{{
+    double kb[{smax}][NX], hist[{amax}][NX];
+    int nh = 0, st, i, sorted = 1;
+    size_t k, q;
+    if (method < 0 || method >= {len(METHODS)})
+        return -1;
+    if (K == 0)
+        return 0;
+    for (k = 0; k + 1 < K; k++) /* control look-ups scan forward from the step when t is sorted */
+        if (!(t[k] <= t[k + 1]))
+            sorted = 0;
+    for (q = 0; q < NX; q++)
+        X[q] = x0[q];
+    for (k = 0; k + 1 < K; k++) {{
+        const double *x = X + k * stride;
+        double *xn = X + (k + 1) * stride;
+        const double dt = t[k + 1] - t[k];
+        const ab_method *ab = &AB[method];
+        if (ab->steps == 0) {{
+            st = rk_step(&RK[method], K, t, U, sorted ? k : K, x, t[k], dt, xn, kb);
+            if (st)
+                return st;
+        }} else if (nh < ab->steps - 1) {{ /* start with the starter method */
+            st = rk_step(&RK[ab->starter], K, t, U, sorted ? k : K, x, t[k], dt, xn, kb);
+            if (st)
+                return st;
+            for (i = nh; i > 0; i--)
+                for (q = 0; q < NX; q++)
+                    hist[i][q] = hist[i - 1][q];
+            for (q = 0; q < NX; q++)
+                hist[0][q] = kb[0][q];
+            nh++;
+        }} else {{
+            double u[NU], f[NX];
+            control_at(K, t, U, t[k], sorted ? k : K, u);
+            st = xdot_impl(x, u, f);
+            if (st)
+                return st;
+            for (i = ab->steps - 1; i > 0; i--)
+                for (q = 0; q < NX; q++)
+                    hist[i][q] = hist[i - 1][q];
+            for (q = 0; q < NX; q++)
+                hist[0][q] = f[q];
+            nh = ab->steps;
+            for (q = 0; q < NX; q++) {{
+                double acc = 0.0;
+                for (i = 0; i < ab->steps; i++)
+                    acc = acc + ab->beta[i] * hist[i][q];
+                xn[q] = x[q] + dt * acc;
+            }}
+        }}
+    }}
+    return 0;
+}}
+
+int {P}_integrate(int method, size_t K, const double *t, const double *U, const double *x0, double *X)
+{{
+    return integrate_impl(method, K, t, U, x0, X, NX);
+}}
+
+int {P}_integrate_n(int method, size_t K, const double *t, const double *U, size_t n, const double *x0,
+                    double *X)
+{{
+    size_t j;
+    for (j = 0; j < n; j++) {{
+        int st = integrate_impl(method, K, t, U, x0 + j * NX, X + j * NX, n * NX);
+        if (st)
+            return st;
+    }}
+    return 0;
+}}"""]
+    return L
+
+
+def generate(spec: ModelSpec) -> tuple[str, str]:
+    if spec.extra_inputs:
+        raise ValueError(f"cannot generate code for a program with override inputs {spec.extra_inputs}")
+    low = Lowered(spec)
+    prog = low.prog
+    P = f"acdef_{spec.stem}"
+    G = P.upper()
+    nx, nu, nin, nout = len(spec.states), len(spec.controls), len(prog.inputs), len(prog.outputs)
+    ids = {name: k for k, name in enumerate(METHODS)}
+    banner = [f"   Generated by acdef.backends.c_gen (generator {GENERATOR_VERSION}, acdef {__version__}) from the",
+              f"   acdef IR of the model {P}_model_name read from {P}_source_file; do not edit.  C99, needs only libm."]
+    # -- header
+    H = [f"/* {P}.h -- state derivative, outputs and fixed-step integrators.", *banner,
+         "", "   States (x), controls (u) and outputs are in the orders of the name arrays below; a status",
+         "   of 0 is success, otherwise 1 + 16 * table + axis for a table axis with extrapolate: error",
+         "   evaluated outside its breakpoints (table indexes " + P + "_table_names). */",
+         f"#ifndef {G}_H", f"#define {G}_H", "", "#include <stddef.h>", "",
+         f"#define {G}_N_STATES {nx}", f"#define {G}_N_CONTROLS {nu}", f"#define {G}_N_INPUTS {nin}",
+         f"#define {G}_N_OUTPUTS {nout}", f"#define {G}_N_TABLES {len(prog.tables)}", ""]
+    H += [f"#define {G}_{name.upper()} {k} /* integration method */" for name, k in ids.items()]
+    H += ["",
+          f"extern const char *const {P}_state_names[{nx}];",
+          f"extern const char *const {P}_control_names[{nu}];",
+          f"extern const char *const {P}_input_names[{nin}]; /* states, then controls */",
+          f"extern const char *const {P}_output_names[{nout}];",
+          f"extern const char *const {P}_table_names[{max(1, len(prog.tables))}];",
+          f"extern const char *const {P}_model_name; /* meta.name */",
+          f"extern const char *const {P}_source_file; /* the YAML file's name */", "",
+          "/* xdot = f(x, u): x[N_STATES], u[N_CONTROLS] -> xdot[N_STATES] */",
+          f"int {P}_deriv(const double *x, const double *u, double *xdot);",
+          "/* n states: x[n][N_STATES], u[n][N_CONTROLS] -> xdot[n][N_STATES] */",
+          f"int {P}_deriv_n(size_t n, const double *x, const double *u, double *xdot);",
+          "/* every named output: in[N_INPUTS] -> out[N_OUTPUTS] (and n at a time) */",
+          f"int {P}_eval(const double *in, double *out);",
+          f"int {P}_eval_n(size_t n, const double *in, double *out);",
+          "/* trajectory at the K times t[K] (uniform or not) from x0[N_STATES], controls U[K][N_CONTROLS]",
+          "   (saturated to the control limits and linearly interpolated at the stage times):",
+          "   X[K][N_STATES], X[0] = x0.  _n: n initial states x0[n][N_STATES], one U, X[K][n][N_STATES].",
+          "   Returns -1 for an unknown method. */",
+          f"int {P}_integrate(int method, size_t K, const double *t, const double *U, const double *x0, double *X);",
+          f"int {P}_integrate_n(int method, size_t K, const double *t, const double *U, size_t n, const double *x0,",
+          "                    double *X);", "", f"#endif /* {G}_H */", ""]
+    header = "\n".join(H)
+    # -- bodies first (they decide which helpers are needed)
+    helpers: set[str] = set()
+    xdot_roots = [prog.outputs[n] for n in spec.xdot_names]
+    xb = _CBody(low, xdot_roots, lambda k: f"x[{k}]" if k < nx else f"u[{k - nx}]", helpers)
+    eb = _CBody(low, list(prog.outputs.values()), lambda k: f"in[{k}]", helpers)
+    S = [f"/* {P}.c -- state derivative, outputs and fixed-step integrators.", *banner,
+         "   Semantics of acdef.interp: sign(0) = 0, comparisons give 1.0/0.0, where(c, a, b) takes a when",
+         "   c != 0, min/max are fmin/fmax; table look-up i = clip(searchsorted(bp, x, 'right') - 1, 0, n - 2),",
+         "   t = (x - bp[i]) / (bp[i+1] - bp[i]), clamp clips t to [0, 1], linear leaves t, error returns a",
+         "   status; corners are blended innermost axis first. */", "",
+         f'#include "{P}.h"', "", "#include <math.h>", "#include <stddef.h>", "",
+         f"#define NX {nx}", f"#define NU {nu}", "",
+         "/* -- names ------------------------------------------------------------------------------ */"]
+    for what, items, n in (("state", spec.states, nx), ("control", spec.controls, nu),
+                           ("input", prog.inputs, nin), ("output", list(prog.outputs), nout),
+                           ("table", [t.name for t in prog.tables] or [""], max(1, len(prog.tables)))):
+        S.append(f"const char *const {P}_{what}_names[{n}] = {{")
+        S += [f"    {c_str(s)}," for s in items]
+        S.append("};")
+    S += [f"const char *const {P}_model_name = {c_str(spec.name)};",
+          f"const char *const {P}_source_file = {c_str(spec.file)};"]
+    S += ["", "/* -- breakpoints (each distinct vector once; _D[i] = bp[i+1] - bp[i]) ----------------- */"]
+    for bs in low.bpsets.values():
+        S.append("/* " + comment(f"{bs.ident}: {bs.n} points, used by {', '.join(bs.users)}"
+                                 + (" (uniform)" if bs.uniform else "")) + " */")
+        S += _array(bs.ident, bs.values)
+        S += _array(f"{bs.ident}_D", bs.diffs)
+    S += ["", "/* -- tables (values flattened, first axis outermost; _D: next minus this along the last axis) */"]
+    for ti in sorted(low.tables):
+        info = low.tables[ti]
+        S.append("/* " + "\n   ".join(comment(c) for c in info.comment()) + " */")
+        S += _array(info.ident, info.flat)
+        S += _array(f"{info.ident}_D", info.last_diffs)
+    S += ["", "/* -- helpers ---------------------------------------------------------------------------- */"]
+    for h in ("acdef_sign", "acdef_min", "acdef_max", "find_uniform", "find_bisect"):
+        if h in helpers:
+            S += [_HELPERS[h], ""]
+    S += ["/* -- state derivative ------------------------------------------------------------------- */",
+          "static int xdot_impl(const double *x, const double *u, double *xdot)", "{", "    (void)x;", "    (void)u;"]
+    S += ["    " + ln for ln in xb.lines]
+    S += [f"    xdot[{k}] = {strip_parens(xb.f(r))}; /* {comment(spec.xdot_names[k])} */" for k, r in enumerate(xdot_roots)]
+    S += ["    return 0;", "}", "",
+          "/* -- every named output ----------------------------------------------------------------- */",
+          "static int eval_impl(const double *in, double *out)", "{", "    (void)in;"]
+    S += ["    " + ln for ln in eb.lines]
+    S += [f"    out[{k}] = {strip_parens(eb.f(r))}; /* {comment(name)} */" for k, (name, r) in enumerate(prog.outputs.items())]
+    S += ["    return 0;", "}", "", f"""int {P}_deriv(const double *x, const double *u, double *xdot)
+{{
+    return xdot_impl(x, u, xdot);
+}}
+
+int {P}_deriv_n(size_t n, const double *x, const double *u, double *xdot)
+{{
+    size_t j;
+    for (j = 0; j < n; j++) {{
+        int st = xdot_impl(x + j * NX, u + j * NU, xdot + j * NX);
+        if (st)
+            return st;
+    }}
+    return 0;
+}}
+
+int {P}_eval(const double *in, double *out)
+{{
+    return eval_impl(in, out);
+}}
+
+int {P}_eval_n(size_t n, const double *in, double *out)
+{{
+    size_t j;
+    for (j = 0; j < n; j++) {{
+        int st = eval_impl(in + j * {nin}, out + j * {nout});
+        if (st)
+            return st;
+    }}
+    return 0;
+}}
+"""]
+    integ = "\n".join(_integrators(P, nx, nu))
+    integ = integ.replace("{U_MIN}", ", ".join(lit(v) for v in spec.u_min))
+    integ = integ.replace("{U_MAX}", ", ".join(lit(v) for v in spec.u_max))
+    source = "\n".join(S) + integ + "\n"
+    return header, source

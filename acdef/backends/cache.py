@@ -1,0 +1,357 @@
+"""Compile on demand, cache, load: the NumPy and C back ends as Python objects.
+
+Generated files live in the user cache directory (``$XDG_CACHE_HOME/acdef`` or
+``~/.cache/acdef``), named by a content hash of the generated source, the generator
+version and (for C) the compiler command and flags, so a changed model or generator never
+reuses a stale build.  Every file is written to a temporary name and renamed with
+:func:`os.replace`, so two processes building the same model at once both end up with a
+complete file (whichever rename lands last wins; the contents are the same).
+
+The C back end needs a compiler: ``$CC`` if set, else ``cc``, ``gcc`` or ``clang``.  When
+none exists, :func:`get_backend` warns once on stderr and returns the NumPy back end.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import importlib.util
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+import types
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from acdef.errors import EvaluationError
+from acdef.dynamics.integrate import METHODS
+from acdef.dynamics.simulate import atomic_write
+from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, spec_of
+
+#: flags for the shared library; -ffp-contract=off keeps a*b+c from becoming an FMA
+CFLAGS = ("-std=c99", "-O2", "-ffp-contract=off", "-fPIC", "-shared")
+
+_warned_no_cc = False
+_libs: dict[str, ctypes.CDLL] = {}
+_modules: dict[str, types.ModuleType] = {}
+
+
+class CompileError(RuntimeError):
+    """The C compiler rejected the generated source (a generator bug: please report it)."""
+
+
+def cache_dir() -> Path:
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "acdef"
+
+
+def find_compiler() -> list[str] | None:
+    """The C compiler command: ``$CC`` (may carry flags), else cc, gcc or clang on PATH."""
+    cc = os.environ.get("CC", "").strip()
+    if cc:
+        parts = shlex.split(cc)
+        exe = shutil.which(parts[0]) if parts else None
+        return [exe] + parts[1:] if exe else None
+    for name in ("cc", "gcc", "clang"):
+        exe = shutil.which(name)
+        if exe:
+            return [exe]
+    return None
+
+
+def _digest(*parts: str) -> str:
+    h = hashlib.sha256()
+    for p in parts:
+        h.update(p.encode())
+        h.update(b"\0")
+    return h.hexdigest()[:24]
+
+
+def _compile(cc: list[str], header: str, source: str, base: str, outdir: Path, target: Path) -> None:
+    with tempfile.TemporaryDirectory(prefix=".build-", dir=outdir) as tmp:
+        t = Path(tmp)
+        (t / f"{base}.h").write_text(header)
+        (t / f"{base}.c").write_text(source)
+        so = t / f"{base}.so"
+        cmd = cc + list(CFLAGS) + ["-o", str(so), str(t / f"{base}.c"), "-lm"]
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        if proc.returncode != 0 or not so.is_file():
+            msg = (proc.stderr or proc.stdout).strip().splitlines()
+            raise CompileError(f"{' '.join(cmd[:1])} failed on the generated {base}.c: "
+                               + (" | ".join(msg[:6]) if msg else f"exit status {proc.returncode}"))
+        os.replace(so, target)
+
+
+def build_library(spec: ModelSpec, cc: list[str] | None = None) -> tuple[Path, str, str]:
+    """Compile (or find in the cache) the C back end; returns (library path, header, source)."""
+    from acdef.backends.c_gen import generate
+
+    cc = cc or find_compiler()
+    if cc is None:
+        raise CompileError("no C compiler found (set CC, or install cc/gcc/clang)")
+    header, source = generate(spec)
+    base = f"acdef_{spec.stem}"
+    key = _digest(GENERATOR_VERSION, " ".join(cc), " ".join(CFLAGS), header, source)
+    d = cache_dir() / "c"
+    lib = d / f"{base}-{key}.so"
+    if lib.is_file():
+        return lib, header, source
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+        _compile(cc, header, source, base, d, lib)
+        for ext, text in ((".h", header), (".c", source)):  # kept beside the library for inspection
+            atomic_write(d / f"{base}-{key}{ext}", text.encode("utf-8"))
+    except OSError:  # unwritable cache: build in a private temporary directory instead
+        tmpd = Path(tempfile.mkdtemp(prefix="acdef-"))
+        lib = tmpd / f"{base}-{key}.so"
+        _compile(cc, header, source, base, tmpd, lib)
+    return lib, header, source
+
+
+def load_numpy_module(spec: ModelSpec) -> types.ModuleType:
+    """Generate (or find in the cache) and import the NumPy module."""
+    from acdef.backends.numpy_gen import generate
+
+    source = generate(spec)
+    key = _digest(GENERATOR_VERSION, source)
+    modname = f"acdef_generated_{spec.stem}_{key}"
+    if modname in _modules:
+        return _modules[modname]
+    path = cache_dir() / "numpy" / f"acdef_{spec.stem}-{key}.py"
+    try:
+        if not path.is_file():
+            path.parent.mkdir(parents=True, exist_ok=True)
+            atomic_write(path, source.encode("utf-8"))
+        ms = importlib.util.spec_from_file_location(modname, path)
+        mod = importlib.util.module_from_spec(ms)
+        ms.loader.exec_module(mod)
+    except OSError:  # unwritable cache: run from memory
+        mod = types.ModuleType(modname)
+        exec(compile(source, f"<acdef generated {spec.stem}>", "exec"), mod.__dict__)
+    _modules[modname] = mod
+    return mod
+
+
+def _error_message(spec: ModelSpec, status: int) -> str:
+    if status < 0:
+        return "unknown integration method"
+    ti, axis = divmod(status - 1, 16)
+    t = spec.program.tables[ti]
+    bp = t.breakpoints[axis]
+    return (f"table {t.name}: axis {axis + 1} argument outside [{bp[0]:g}, {bp[-1]:g}]"
+            " and the axis says extrapolate: error")
+
+
+def _method_id(method: str) -> int:
+    ids = {name: k for k, name in enumerate(METHODS)}
+    if method not in ids:
+        raise ValueError(f"unknown method '{method}' (choose {', '.join(METHODS)})")
+    return ids[method]
+
+
+class _Backend:
+    kind = ""
+
+    def __init__(self, spec: ModelSpec, outputs: list[str] | None):
+        self.spec = spec
+        self.n, self.m = len(spec.states), len(spec.controls)
+        self.output_names = list(spec.xdot_names if outputs is None else outputs)
+        unknown = [k for k in self.output_names if k not in spec.program.outputs]
+        if unknown:
+            raise KeyError(f"unknown output(s) {unknown}")
+        self._xdot_only = self.output_names == spec.xdot_names
+
+    def __call__(self, x, u) -> np.ndarray:
+        return self.deriv(x, u)
+
+    def __repr__(self) -> str:
+        return f"<acdef {self.kind} back end for {self.spec.name}>"
+
+    def _check_xu(self, x, u) -> tuple[np.ndarray, np.ndarray]:
+        x = np.asarray(x, dtype=float)
+        u = np.asarray(u, dtype=float)
+        if x.shape[-1:] != (self.n,) or u.shape[-1:] != (self.m,):
+            raise ValueError(f"x needs {self.n} states and u {self.m} controls; got shapes {x.shape} and {u.shape}")
+        return x, u
+
+
+class NumpyBackend(_Backend):
+    """The generated NumPy module behind the Interpreter-like interface."""
+
+    kind = "numpy"
+
+    def __init__(self, model: Any, outputs: list[str] | None = None):
+        super().__init__(spec_of(model), outputs)
+        self.module = load_numpy_module(self.spec)
+
+    def _call(self, fn, *a):
+        try:
+            return fn(*a)
+        except self.module.EvaluationError as exc:
+            raise EvaluationError(str(exc)) from None
+
+    def run(self, values: list) -> list:
+        """One value (float or array) per program input -> the outputs in ``output_names`` order."""
+        scalar = all(isinstance(v, float) for v in values)
+        if self._xdot_only:  # through deriv: large batches go in cache-sized slices
+            x = np.stack(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values[:self.n]]), axis=-1)
+            u = np.stack(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values[self.n:]]), axis=-1)
+            r = self._call(self.module.deriv, x, u)
+            return [float(r[..., k]) if scalar else r[..., k] for k in range(self.n)]
+        r = self._call(self.module.evaluate, values, self.output_names)
+        return [float(r[k]) if scalar else r[k] for k in self.output_names]
+
+    def deriv(self, x, u) -> np.ndarray:
+        x, u = self._check_xu(x, u)
+        return self._call(self.module.deriv, x, u)
+
+    def outputs(self, x, u, names: list[str] | None = None) -> dict[str, np.ndarray]:
+        x, u = self._check_xu(x, u)
+        return self._call(self.module.outputs, x, u, names)
+
+    def integrate(self, x0, t, U, method: str = "rk2") -> np.ndarray:
+        """States at every time in ``t`` (controls ``U`` saturated and interpolated as simulate does)."""
+        _method_id(method)
+        return self._call(self.module.integrate, np.asarray(x0, dtype=float), t, U, method)
+
+
+_P = ctypes.c_void_p
+
+
+class CBackend(_Backend):
+    """The generated C, compiled into a shared library and called through ctypes."""
+
+    kind = "c"
+
+    def __init__(self, model: Any, outputs: list[str] | None = None, cc: list[str] | None = None):
+        super().__init__(spec_of(model), outputs)
+        path, self.header, self.source = build_library(self.spec, cc)
+        key = str(path)
+        if key not in _libs:
+            _libs[key] = ctypes.CDLL(key)
+        self.library_path = path
+        lib = self.lib = _libs[key]
+        P = f"acdef_{self.spec.stem}"
+        size = ctypes.c_size_t
+
+        def fn(name, *argtypes):
+            f = getattr(lib, f"{P}_{name}")
+            f.argtypes = list(argtypes)
+            f.restype = ctypes.c_int
+            return f
+
+        self._deriv = fn("deriv", _P, _P, _P)
+        self._deriv_n = fn("deriv_n", size, _P, _P, _P)
+        self._eval_n = fn("eval_n", size, _P, _P)
+        self._integrate = fn("integrate", ctypes.c_int, size, _P, _P, _P, _P)
+        self._integrate_n = fn("integrate_n", ctypes.c_int, size, _P, _P, size, _P, _P)
+        self._nin = len(self.spec.program.inputs)
+        names = list(self.spec.program.outputs)
+        self._cols = [names.index(k) for k in self.output_names]
+
+    def _check(self, status: int) -> None:
+        if status:
+            raise EvaluationError(_error_message(self.spec, status))
+
+    def deriv(self, x, u) -> np.ndarray:
+        """State derivative f(x, u) for one state (n,) or a batch (..., n)."""
+        x, u = self._check_xu(x, u)
+        if x.ndim == 1 and u.ndim == 1:
+            x = np.ascontiguousarray(x)
+            u = np.ascontiguousarray(u)
+            out = np.empty(self.n)
+            self._check(self._deriv(x.ctypes.data, u.ctypes.data, out.ctypes.data))
+            return out
+        shape = np.broadcast_shapes(x.shape[:-1], u.shape[:-1])
+        N = int(np.prod(shape))
+        X = np.ascontiguousarray(np.broadcast_to(x, shape + (self.n,))).reshape(N, self.n)
+        U = np.ascontiguousarray(np.broadcast_to(u, shape + (self.m,))).reshape(N, self.m)
+        out = np.empty((N, self.n))
+        self._check(self._deriv_n(N, X.ctypes.data, U.ctypes.data, out.ctypes.data))
+        return out.reshape(shape + (self.n,))
+
+    def evaluate_all(self, values: list) -> np.ndarray:
+        """Every output (program order) from one value per input; shape (..., n_outputs)."""
+        arrs = [np.asarray(v, dtype=float) for v in values]
+        shape = np.broadcast_shapes(*[a.shape for a in arrs]) if arrs else ()
+        N = int(np.prod(shape))
+        IN = np.empty((N, self._nin))
+        for k, a in enumerate(arrs):
+            IN[:, k] = np.broadcast_to(a, shape).reshape(N)
+        out = np.empty((N, len(self.spec.program.outputs)))
+        self._check(self._eval_n(N, IN.ctypes.data, out.ctypes.data))
+        return out.reshape(shape + (out.shape[1],))
+
+    def run(self, values: list) -> list:
+        """One value (float or array) per program input -> the outputs in ``output_names`` order."""
+        scalar = all(isinstance(v, float) for v in values)
+        if self._xdot_only:
+            x = np.stack(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values[:self.n]]), axis=-1)
+            u = np.stack(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values[self.n:]]), axis=-1)
+            r = self.deriv(x, u)
+            cols = range(self.n)
+        else:
+            r = self.evaluate_all(values)
+            cols = self._cols
+        return [float(r[..., c]) if scalar else r[..., c] for c in cols]
+
+    def outputs(self, x, u, names: list[str] | None = None) -> dict[str, np.ndarray]:
+        x, u = self._check_xu(x, u)
+        values = [x[..., i] for i in range(self.n)] + [u[..., j] for j in range(self.m)]
+        r = self.evaluate_all(values)
+        allnames = list(self.spec.program.outputs)
+        return {k: r[..., allnames.index(k)] for k in (allnames if names is None else names)}
+
+    def integrate(self, x0, t, U, method: str = "rk2") -> np.ndarray:
+        """Whole trajectory in C: states at every time in ``t``, shape (len(t),) + x0.shape.
+
+        ``U`` has one row of controls per time; they are saturated to the control limits and
+        linearly interpolated at the stage times, as :func:`acdef.dynamics.simulate.simulate` does.
+        """
+        mid = _method_id(method)
+        t = np.ascontiguousarray(t, dtype=float)
+        K = len(t)
+        U = np.ascontiguousarray(U, dtype=float)
+        if U.shape != (K, self.m):
+            raise ValueError(f"U must have shape (len(t), {self.m}) = ({K}, {self.m}); got {U.shape}")
+        x0 = np.ascontiguousarray(x0, dtype=float)
+        if x0.shape[-1:] != (self.n,) or x0.ndim > 2:
+            raise ValueError(f"x0 must have shape ({self.n},) or (N, {self.n}); got {x0.shape}")
+        X = np.empty((K,) + x0.shape)
+        if x0.ndim == 1:
+            st = self._integrate(mid, K, t.ctypes.data, U.ctypes.data, x0.ctypes.data, X.ctypes.data)
+        else:
+            st = self._integrate_n(mid, K, t.ctypes.data, U.ctypes.data, x0.shape[0], x0.ctypes.data,
+                                   X.ctypes.data)
+        self._check(st)
+        return X
+
+
+def get_backend(model: Any, name: str, outputs: list[str] | None = None):
+    """``None`` for "interp", else a :class:`NumpyBackend` or :class:`CBackend` (see :func:`acdef.codegen.backend`)."""
+    global _warned_no_cc
+    if name == "interp":
+        return None
+    if name == "numpy":
+        return NumpyBackend(model, outputs)
+    if name == "c":
+        cc = find_compiler()
+        if cc is None:
+            if not _warned_no_cc:
+                _warned_no_cc = True
+                what = f"CC={os.environ['CC']!r} not found" if os.environ.get("CC", "").strip() else \
+                    "no C compiler found (looked for cc, gcc, clang; set CC to choose one)"
+                print(f"acdef: warning: {what}; using the NumPy back end instead", file=sys.stderr)
+            return NumpyBackend(model, outputs)
+        try:
+            return CBackend(model, outputs, cc)
+        except CompileError as exc:  # a compiler that exists but does not work
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else "compilation failed"
+            print(f"acdef: warning: {first}; using the NumPy back end instead", file=sys.stderr)
+            return NumpyBackend(model, outputs)
+    raise ValueError(f"unknown back end '{name}' (choose interp, numpy or c)")

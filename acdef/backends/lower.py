@@ -1,0 +1,420 @@
+"""Code generation from the one IR: a NumPy module and a C99 header + source per aircraft.
+
+Both generators translate the same :class:`~acdef.ir.Program` the interpreter walks, and
+follow the semantics fixed in :mod:`acdef.backends.interp`:
+
+* the NumPy module uses the same ufuncs as the interpreter's array mode (so it agrees
+  with ``Interpreter.run`` on arrays bit for bit);
+* the C source uses libm, as the interpreter's scalar mode uses :mod:`math` (so it agrees
+  with ``Interpreter.run`` on floats bit for bit);
+* table look-ups compute ``i = clip(searchsorted(bp, x, 'right') - 1, 0, n - 2)``,
+  ``t = (x - bp[i]) / (bp[i+1] - bp[i])`` and fold the corners innermost axis first, in the
+  association order of :func:`acdef.backends.interp.table_array`.
+
+IEEE edge cases (exp overflow, log(0), 1/0, sign(NaN) = NaN) give the same result in both
+interpreter modes, in NumPy and in C.
+
+Entry points: :func:`generate_numpy`, :func:`generate_c`, :func:`write` (files on disk, used by
+``acdef codegen``) and :func:`backend` (compile on demand, cached; used by ``acdef sim
+--backend numpy|c``), see :mod:`acdef.backends.cache`.
+"""
+
+from __future__ import annotations
+
+import keyword
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from acdef.ir import Program, TableData, is_const
+
+#: bump when generated code changes for the same model (part of the cache key)
+GENERATOR_VERSION = "1"
+
+#: names never given to a model quantity (language keywords, libm, the generated code's own names)
+RESERVED = set(keyword.kwlist) | {
+    # C keywords (C99) and common macros
+    "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum", "extern",
+    "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return", "short", "signed",
+    "sizeof", "static", "struct", "switch", "typedef", "union", "unsigned", "void", "volatile", "while",
+    "_Bool", "_Complex", "_Imaginary", "bool", "NAN", "INFINITY", "NULL", "size_t", "main", "errno",
+    # libm functions a local could shadow
+    "fabs", "pow", "sqrt", "exp", "log", "log10", "sin", "cos", "tan", "asin", "acos", "atan", "atan2",
+    "floor", "ceil", "fmin", "fmax", "isnan", "j0", "j1", "jn", "y0", "y1", "yn", "gamma", "lgamma", "exp2",
+    "log2", "round", "trunc", "fmod", "hypot", "cbrt", "erf", "erfc", "expm1", "log1p", "sinh", "cosh", "tanh",
+    # Python names the module uses
+    "np", "abs", "min", "max", "len", "range", "print", "object", "str", "dict", "list", "tuple", "sum",
+    "type", "ValueError", "EvaluationError",
+    # arguments and locals of the generated functions
+    "x", "u", "v", "xdot", "out", "in", "N", "shape", "status", "ix", "iu", "n", "m", "k", "s", "t",
+}
+
+
+def c_ident(text: str) -> str:
+    """A C / Python identifier from an output, input or table name."""
+    s = re.sub(r"\W", "_", text, flags=re.ASCII)
+    if not s or s[0].isdigit() or s[0] == "_":
+        s = "v" + s
+    if s in RESERVED or re.fullmatch(r"t\d+", s):
+        s += "_"
+    return s
+
+
+class Namer:
+    """Unique identifiers; a taken name gets ``_2``, ``_3``, ..."""
+
+    def __init__(self, taken: set[str] | None = None):
+        self.taken = set(taken or ()) | RESERVED
+
+    def __call__(self, want: str) -> str:
+        base = c_ident(want)
+        name, k = base, 2
+        while name in self.taken:
+            name = f"{base}_{k}"
+            k += 1
+        self.taken.add(name)
+        return name
+
+
+# -- the model as the generators see it ------------------------------------------------------
+
+@dataclass
+class ModelSpec:
+    """What a generator needs: the Program plus state/control names and control limits."""
+
+    name: str  # meta.name, e.g. "F-16"
+    stem: str  # identifier from the file name, e.g. "f16"
+    file: str  # the YAML file's name (no directory: generated code must not depend on where it lives)
+    program: Program
+    states: list[str]
+    controls: list[str]
+    u_min: list[float]
+    u_max: list[float]
+
+    @property
+    def extra_inputs(self) -> list[str]:
+        return self.program.inputs[len(self.states) + len(self.controls):]
+
+    @property
+    def xdot_names(self) -> list[str]:
+        return [f"xdot.{s}" for s in self.states]
+
+
+def spec_of(model: Any) -> ModelSpec:
+    """A :class:`ModelSpec` from a Plant, a Built, a bundled name or a YAML path."""
+    from acdef.compile import build
+    from acdef.dynamics.plant import Plant
+
+    if isinstance(model, ModelSpec):
+        return model
+    if isinstance(model, Plant):
+        model = model.built
+    if isinstance(model, (str, Path)):
+        model = build.load(model)
+    if not isinstance(model, build.Built):
+        raise TypeError(f"expected a Plant, Built, name or path, got {type(model).__name__}")
+    prog = model.program
+    states = [s.name for s in model.states]
+    controls = [c.name for c in model.controls]
+    if prog.inputs[:len(states) + len(controls)] != states + controls:
+        raise ValueError("program inputs must start with the states, then the controls")
+    stem = re.sub(r"\W", "_", Path(model.path).stem, flags=re.ASCII).lower() or "model"
+    if stem[0].isdigit():
+        stem = "m" + stem
+    return ModelSpec(model.aircraft.meta.name, stem, Path(model.path).name, prog, states, controls,
+                     [float(c.min) for c in model.controls], [float(c.max) for c in model.controls])
+
+
+# -- lowering: names, use counts, shared table axes --------------------------------------------
+
+UNIFORM_TOL = 1e-6  # breakpoints within this fraction of a step of a uniform grid use index arithmetic
+
+
+@dataclass
+class BpSet:
+    """One distinct breakpoint vector (shared by every table axis that has the same numbers)."""
+
+    ident: str
+    values: np.ndarray
+    users: list[str] = field(default_factory=list)  # "table axis k" descriptions
+
+    @property
+    def n(self) -> int:
+        return len(self.values)
+
+    @property
+    def diffs(self) -> np.ndarray:
+        return self.values[1:] - self.values[:-1]
+
+    @property
+    def uniform(self) -> tuple[float, float] | None:
+        """(first, step) if the grid is uniform enough for ``i = (x - first) / step`` +- 1 correction."""
+        b = self.values
+        h = (b[-1] - b[0]) / (len(b) - 1)
+        if not (h > 0 and math.isfinite(h)):
+            return None
+        dev = np.max(np.abs(b - (b[0] + h * np.arange(len(b)))))
+        return (float(b[0]), float(h)) if dev <= UNIFORM_TOL * h else None
+
+
+@dataclass
+class Axis:
+    """One shared look-up: interval index and raw fraction of one argument on one breakpoint set."""
+
+    bp: BpSet
+    arg: int  # node index
+    index_var: str
+    frac_var: str
+    clamp_var: str
+
+
+@dataclass
+class TableInfo:
+    ident: str  # array name, e.g. T_CX0
+    data: TableData
+    index: int
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(self.data.values.shape)
+
+    @property
+    def strides(self) -> list[int]:
+        st, acc = [], 1
+        for n in reversed(self.shape):
+            st.append(acc)
+            acc *= n
+        return st[::-1]
+
+    @property
+    def flat(self) -> np.ndarray:
+        return np.ascontiguousarray(self.data.values, dtype=float).ravel()
+
+    @property
+    def last_diffs(self) -> np.ndarray:
+        """v[..., j+1] - v[..., j] at the flat position of v[..., j] (0 in the last column)."""
+        v = np.ascontiguousarray(self.data.values, dtype=float)
+        d = np.zeros_like(v)
+        d[..., :-1] = v[..., 1:] - v[..., :-1]
+        return d.ravel()
+
+    def comment(self) -> list[str]:
+        t = self.data
+        axes = ", ".join(f"axis {k + 1}: {len(b)} points [{b[0]:.10g}, {b[-1]:.10g}] {m}"
+                         for k, (b, m) in enumerate(zip(t.breakpoints, t.extrapolate)))
+        # the source is a reference id (an identifier); free text (the description) stays out
+        return [f"table {t.name}: shape {self.shape}; {axes}", f"  source: {t.source or '(none given)'}"]
+
+
+class Lowered:
+    """Program-wide facts both generators use: names, tables, breakpoint sets, axes."""
+
+    def __init__(self, spec: ModelSpec):
+        self.spec = spec
+        prog = self.prog = spec.program
+        # effective dependencies: where(const, a, b) -> a or b, x * 1.0 -> x (both exact)
+        self.alias: dict[int, int] = {}
+        for i in range(len(prog.nodes)):
+            j = self._alias(i)
+            if j is not None:
+                self.alias[i] = j
+        self.deps = [((self.alias[i],) if i in self.alias else n.args) for i, n in enumerate(prog.nodes)]
+        self.need_all = self.need(list(prog.outputs.values()))
+        self.outputs = list(prog.outputs)
+        namer = self.namer = Namer()
+        self.names: dict[int, str] = {}
+        for inp in prog.inputs:  # inputs first: they keep their own names
+            for i, n in enumerate(prog.nodes):
+                if n.kind == "input" and n.op == inp:
+                    self.names[i] = namer(inp)
+        for oname, i in prog.outputs.items():
+            if i not in self.names and prog.nodes[i].kind in ("op", "table"):
+                self.names[i] = namer(oname)
+        for i, n in enumerate(prog.nodes):
+            if n.kind == "table" and i not in self.names:
+                self.names[i] = namer(prog.tables[int(n.value)].name)
+        # tables and breakpoint sets actually used
+        self.tables: dict[int, TableInfo] = {}
+        self.bpsets: dict[bytes, BpSet] = {}
+        self.axes: dict[tuple[bytes, int], Axis] = {}
+        self.table_axes: dict[int, list[Axis]] = {}  # table node -> its axes
+        for i, n in enumerate(prog.nodes):
+            if n.kind != "table" or not self.need_all[i]:
+                continue
+            ti = int(n.value)
+            if ti not in self.tables:
+                self.tables[ti] = TableInfo(namer("T_" + prog.tables[ti].name), prog.tables[ti], ti)
+            t = prog.tables[ti]
+            axes = []
+            for k, (bp, arg) in enumerate(zip(t.breakpoints, n.args)):
+                bp = np.ascontiguousarray(bp, dtype=float)
+                key = bp.tobytes()
+                bs = self.bpsets.get(key)
+                if bs is None:
+                    bs = self.bpsets[key] = BpSet(namer(f"B{len(self.bpsets)}"), bp)
+                desc = f"{t.name} axis {k + 1}"
+                if desc not in bs.users:
+                    bs.users.append(desc)
+                ax = self.axes.get((key, arg))
+                if ax is None:
+                    base = self.names.get(arg) or f"ax{len(self.axes)}"
+                    if len([a for a in self.axes.values() if a.arg == arg]):
+                        base += f"_{bs.ident}"
+                    ax = self.axes[(key, arg)] = Axis(bs, arg, namer("i_" + base), namer("f_" + base),
+                                                      namer("fc_" + base))
+                axes.append(ax)
+            self.table_axes[i] = axes
+        need = self.need_all
+        self.uses = [0] * len(prog.nodes)
+        for i in range(len(prog.nodes)):
+            if need[i]:
+                for a in self.deps[i]:
+                    self.uses[a] += 1
+        for i in prog.outputs.values():
+            self.uses[i] += 1
+        for axs in self.table_axes.values():  # a table argument is read twice (search and fraction)
+            for ax in axs:
+                self.uses[ax.arg] += 1
+
+    def _alias(self, i: int) -> int | None:
+        n = self.prog.nodes[i]
+        if n.kind != "op":
+            return None
+        if n.op == "mul":
+            a, b = n.args
+            if is_const(self.prog, a, 1.0):
+                return b
+            if is_const(self.prog, b, 1.0):
+                return a
+        if n.op == "where" and is_const(self.prog, n.args[0]):
+            keep, drop = (n.args[1], n.args[2]) if \
+                self.prog.nodes[n.args[0]].value != 0 else (n.args[2], n.args[1])
+            # the dropped branch is not evaluated: only if it cannot raise (no 'error' table axis)
+            dead = self.prog.used([drop])
+            if any(d and m.kind == "table" and "error" in self.prog.tables[int(m.value)].extrapolate
+                   for d, m in zip(dead, self.prog.nodes)):
+                return None
+            return keep
+        return None
+
+    def need(self, roots: list[int]) -> list[bool]:
+        need = [False] * len(self.prog.nodes)
+        stack = list(roots)
+        while stack:
+            i = stack.pop()
+            if not need[i]:
+                need[i] = True
+                stack.extend(self.deps[i])
+        return need
+
+    def inlinable(self, i: int) -> bool:
+        """Unnamed op used once: written inside its user's expression instead of a variable."""
+        n = self.prog.nodes[i]
+        return n.kind == "op" and i not in self.names and self.uses[i] == 1
+
+    def var(self, i: int) -> str:
+        return self.names.get(i) or f"t{i}"
+
+    def order(self, roots: list[int]) -> list[int]:
+        """Nodes to materialise (as variables) for these roots, in topological order."""
+        need = self.need(roots)
+        return [i for i, n in enumerate(self.prog.nodes) if need[i] and n.kind in ("op", "table", "input")]
+
+
+def strip_parens(e: str) -> str:
+    """Drop one pair of outer parentheses if they enclose the whole expression."""
+    if e.startswith("(") and e.endswith(")"):
+        depth = 0
+        for k, ch in enumerate(e):
+            depth += ch == "("
+            depth -= ch == ")"
+            if depth == 0 and k < len(e) - 1:
+                return e
+        return e[1:-1]
+    return e
+
+
+class BodyEmitter:
+    """Straight-line code for one set of roots, shared by the NumPy and C generators.
+
+    Walks the lowered IR in order: inputs are loaded once, tables are emitted by the target,
+    every other node becomes an inline expression (short, used once) or a named local.  A
+    target supplies the literal syntax, the statement forms and ``_op`` / ``_table``.
+    """
+
+    TRUE, FALSE, NONZERO = "1", "0", "({} != 0.0)"
+    INLINE_LIMIT = 80  # longest expression written inside its single user
+
+    def __init__(self, low: "Lowered", roots: list[int]):
+        self.low = low
+        self.prog = low.prog
+        self.lines: list[str] = []
+        self.rep: dict[int, str] = {}  # node -> float-valued expression
+        self.brep: dict[int, str] = {}  # node -> bool-valued expression (inlined comparisons)
+        self.done_axes: set[int] = set()
+        self.done_clamp: set[int] = set()
+        self.kvars: dict[tuple, str] = {}
+        self.namer = Namer(set(low.namer.taken))
+        self._emit(roots)
+
+    # target syntax
+    def lit(self, v: float) -> str:
+        raise NotImplementedError
+
+    def load(self, name: str, k: int) -> str:
+        """Statement binding ``name`` to program input ``k``."""
+        raise NotImplementedError
+
+    def assign(self, name: str, expr: str) -> str:
+        raise NotImplementedError
+
+    def _op(self, op: str, a: tuple[int, ...]) -> tuple[str, str | None]:
+        """(float expression, bool expression or None)."""
+        raise NotImplementedError
+
+    def _table(self, i: int) -> None:
+        raise NotImplementedError
+
+    # shared
+    def f(self, i: int) -> str:
+        n = self.prog.nodes[i]
+        if n.kind == "const":
+            return self.lit(n.value)
+        return self.rep[i]
+
+    def b(self, i: int) -> str:
+        if i in self.brep:
+            return self.brep[i]
+        n = self.prog.nodes[i]
+        if n.kind == "const":
+            return self.TRUE if n.value != 0 else self.FALSE
+        return self.NONZERO.format(self.rep[i])
+
+    def _emit(self, roots: list[int]) -> None:
+        low, prog = self.low, self.prog
+        for i in low.order(roots):
+            n = prog.nodes[i]
+            if n.kind == "input":
+                self.rep[i] = low.var(i)
+                self.lines.append(self.load(low.var(i), prog.inputs.index(n.op)))
+                continue
+            if n.kind == "table":
+                self._table(i)
+                continue
+            if i in low.alias:  # where(const, a, b) or x * 1.0: the value of one argument
+                j = low.alias[i]
+                fexpr, bexpr = self.f(j), self.brep.get(j)
+            else:
+                fexpr, bexpr = self._op(n.op, n.args)
+            if low.inlinable(i) and len(fexpr) <= self.INLINE_LIMIT:
+                self.rep[i] = fexpr
+                if bexpr is not None:
+                    self.brep[i] = bexpr
+            else:
+                name = low.var(i)
+                self.lines.append(self.assign(name, strip_parens(fexpr)))
+                self.rep[i] = name

@@ -1,0 +1,179 @@
+"""The 6-DOF engine, emitted into the IR: section II of NASA TM-2003-212145.
+
+Equations (1)-(11) with flat, non-rotating Earth, uniform gravity, thrust along +x body
+through the c.g., the gyroscopic h_eng term, and the atmosphere of equation (12).
+States (13): ``vt alpha beta phi theta psi p q r xe ye h`` (ft/s, rad, rad/s, ft), then
+engine power levels (percent) and declared states.  h is altitude, positive up.
+"""
+
+from __future__ import annotations
+
+import math
+
+from acdef.ir import DEG, Program
+
+#: standard gravity, ft/s^2 (9.80665 m/s^2); F16_inertia.dml gives 20500 lb <-> 637.1595 slug
+G0 = 32.174
+
+#: theta is kept this far (rad) from +-90 deg, as the spec's 89.99 / 90.01 deg rule
+THETA_GAP = math.radians(0.01)
+
+DERIVED = {
+    "qbar": "dynamic pressure, lb/ft^2",
+    "mach": "Mach number",
+    "rho": "air density, slug/ft^3 (eq. 12)",
+    "alpha_deg": "angle of attack, deg",
+    "beta_deg": "sideslip angle, deg",
+    "b2v": "b / (2 vt), s",
+    "cq2v": "cbar / (2 vt), s",
+    "phat": "p b / (2 vt)",
+    "qhat": "q cbar / (2 vt)",
+    "rhat": "r b / (2 vt)",
+    "u": "body x velocity, ft/s", "v": "body y velocity, ft/s", "w": "body z velocity, ft/s",
+    "theta_used": "theta after the 89.99/90.01 deg rule, rad",
+    "g": "gravity, ft/s^2",
+    "pi": "3.14159...",
+    "S": "reference area, ft^2", "b": "span, ft", "cbar": "chord, ft",
+    "weight": "weight, lb", "mass": "mass, slug", "Ix": "slug ft^2", "Iy": "slug ft^2", "Iz": "slug ft^2",
+    "Ixz": "slug ft^2", "xcg": "c.g., fraction of cbar", "xcg_ref": "reference c.g., fraction of cbar",
+    "h_eng": "engine angular momentum, slug ft^2/s",
+    "thrust": "total thrust, lb",
+}
+
+BUILTIN_NAMES = ("vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "xe", "ye", "h") + tuple(DERIVED)
+
+
+def atmosphere(p: Program, vt: int, h: int) -> dict[str, int]:
+    """Equation (12): T* = 1 - 0.703e-5 h, rho = 0.002377 T*^4.14, M from the speed of sound."""
+    tstar = p.op("sub", p.const(1.0), p.op("mul", p.const(0.703e-5), h))
+    rho = p.op("mul", p.const(0.002377), p.op("pow", tstar, p.const(4.14)))
+    a_strat = p.const(math.sqrt(1.4 * 1716.3 * 390.0))
+    a_trop = p.op("sqrt", p.op("mul", p.const(1.4 * 1716.3 * 519.0), tstar))
+    a = p.op("where", p.op("ge", h, p.const(35000.0)), a_strat, a_trop)
+    mach = p.op("div", vt, a)
+    qbar = p.op("mul", p.op("mul", p.const(0.5), rho), p.op("mul", vt, vt))
+    return {"rho": rho, "mach": mach, "qbar": qbar}
+
+
+def derived_quantities(p: Program, env: dict[str, int], ac, over: dict[str, int]) -> dict[str, int]:
+    """Builtins visible to expressions; names in ``over`` are inputs instead (check cases)."""
+    g, m = ac.geometry, ac.mass
+    d: dict[str, int] = {}
+    for n, v in (("S", g.S), ("b", g.b), ("cbar", g.cbar), ("weight", m.weight), ("mass", m.weight / G0),
+                 ("Ix", m.Ix), ("Iy", m.Iy), ("Iz", m.Iz), ("Ixz", m.Ixz), ("xcg", m.xcg),
+                 ("xcg_ref", m.xcg_ref), ("h_eng", m.h_eng), ("g", G0), ("pi", math.pi)):
+        d[n] = over.get(n, p.const(v))
+    vt, al, be, h = env["vt"], env["alpha"], env["beta"], env["h"]
+    d.update(atmosphere(p, vt, h))
+    d["alpha_deg"] = p.op("mul", al, p.const(DEG))
+    d["beta_deg"] = p.op("mul", be, p.const(DEG))
+    d.update({k: over[k] for k in over if k in d})
+    vt2 = p.op("mul", p.const(2.0), vt)
+    d["b2v"] = p.op("div", d["b"], vt2)
+    d["cq2v"] = p.op("div", d["cbar"], vt2)
+    d["phat"] = p.op("mul", env["p"], d["b2v"])
+    d["qhat"] = p.op("mul", env["q"], d["cq2v"])
+    d["rhat"] = p.op("mul", env["r"], d["b2v"])
+    cb = p.op("cos", be)
+    d["u"] = p.op("mul", vt, p.op("mul", p.op("cos", al), cb))
+    d["v"] = p.op("mul", vt, p.op("sin", be))
+    d["w"] = p.op("mul", vt, p.op("mul", p.op("sin", al), cb))
+    d["theta_used"] = theta_limited(p, env["theta"])
+    d.update({k: over[k] for k in over if k in d})
+    return d
+
+
+def theta_limited(p: Program, th: int) -> int:
+    """Keep theta out of (90 - 0.01, 90 + 0.01) deg: inside the gap it takes the bound on its own side."""
+    half = p.const(math.pi / 2)
+    ath = p.op("abs", th)
+    inside = p.op("lt", p.op("abs", p.op("sub", ath, half)), p.const(THETA_GAP))
+    below = p.op("lt", ath, half)
+    mag = p.op("where", below, p.const(math.pi / 2 - THETA_GAP), p.const(math.pi / 2 + THETA_GAP))
+    sgn = p.op("where", p.op("lt", th, p.const(0.0)), p.const(-1.0), p.const(1.0))
+    return p.op("where", inside, p.op("mul", sgn, mag), th)
+
+
+#: body-axis CX, CZ from the other force pairs (names visible to expressions, e.g. Cm's c.g. term)
+BODY_FROM = {
+    frozenset({"CL", "CD"}): {"CX": "CL*sin(alpha) - CD*cos(alpha)", "CZ": "-CL*cos(alpha) - CD*sin(alpha)"},
+    frozenset({"CA", "CN"}): {"CX": "-CA", "CZ": "-CN"},
+}
+
+
+def body_force_expressions(keys) -> dict[str, str]:
+    """Expressions for CX and CZ when a file gives CL+CD or CA+CN (empty for CX+CZ)."""
+    for pair, exprs in BODY_FROM.items():
+        if pair <= set(keys):
+            return exprs
+    return {}
+
+
+def inertia_constants(Ix: float, Iy: float, Iz: float, Ixz: float) -> list[float]:
+    """c1..c9 of equation (7).
+
+    The extracted spec prints c8 = ((Ix - Iy) Ix - Ixz^2) / Gamma; solving equation (2)
+    for r-dot gives ``+ Ixz^2`` (as Stevens & Lewis), which is used here.
+    """
+    gam = Ix * Iz - Ixz**2
+    return [((Iy - Iz) * Iz - Ixz**2) / gam, (Ix - Iy + Iz) * Ixz / gam, Iz / gam, Ixz / gam,
+            (Iz - Ix) / Iy, Ixz / Iy, 1.0 / Iy, ((Ix - Iy) * Ix + Ixz**2) / gam, Ix / gam]
+
+
+def equations_of_motion(p: Program, e: dict[str, int], c: dict[str, int], thrust: int, ac
+                        ) -> tuple[list[int], dict[str, int]]:
+    """Equations (1), (4)-(10): the 12 rigid-body derivatives and the derived outputs."""
+    m = ac.mass
+    op, K = p.op, p.const
+    add, sub, mul, div = (lambda a, b: op("add", a, b)), (lambda a, b: op("sub", a, b)), \
+        (lambda a, b: op("mul", a, b)), (lambda a, b: op("div", a, b))
+    vt, phi, th, pp, q, r = e["vt"], e["phi"], e["theta_used"], e["p"], e["q"], e["r"]
+    u, v, w = e["u"], e["v"], e["w"]
+    qS = mul(e["qbar"], e["S"])
+    mass, g = e["mass"], e["g"]
+    sth, cth, sph, cph = op("sin", th), op("cos", th), op("sin", phi), op("cos", phi)
+    fx = add(mul(qS, c["CX"]), thrust)
+    fy = mul(qS, c["CY"])
+    fz = mul(qS, c["CZ"])
+    # (1)
+    udot = add(sub(sub(mul(r, v), mul(q, w)), mul(g, sth)), div(fx, mass))
+    vdot = add(add(sub(mul(pp, w), mul(r, u)), mul(g, mul(cth, sph))), div(fy, mass))
+    wdot = add(add(sub(mul(q, u), mul(pp, v)), mul(g, mul(cth, cph))), div(fz, mass))
+    # (5)
+    vtdot = div(add(add(mul(u, udot), mul(v, vdot)), mul(w, wdot)), vt)
+    alphadot = div(sub(mul(u, wdot), mul(w, udot)), add(mul(u, u), mul(w, w)))
+    vovt = div(v, vt)
+    betadot = div(sub(mul(vt, vdot), mul(v, vtdot)),
+                  mul(mul(vt, vt), op("sqrt", sub(K(1.0), mul(vovt, vovt)))))
+    # (6), (7)
+    c1, c2, c3, c4, c5, c6, c7, c8, c9 = [K(x) for x in inertia_constants(m.Ix, m.Iy, m.Iz, m.Ixz)]
+    heng = e["h_eng"]
+    qSb = mul(qS, e["b"])
+    qSc = mul(qS, e["cbar"])
+    Cl, Cm, Cn = c["Cl"], c["Cm"], c["Cn"]
+    pdot = add(mul(add(add(mul(c1, r), mul(c2, pp)), mul(c4, heng)), q),
+               mul(qSb, add(mul(c3, Cl), mul(c4, Cn))))
+    qdot = add(sub(mul(sub(mul(c5, pp), mul(c7, heng)), r), mul(c6, sub(mul(pp, pp), mul(r, r)))),
+               mul(mul(qSc, c7), Cm))
+    rdot = add(mul(add(sub(mul(c8, pp), mul(c2, r)), mul(c9, heng)), q),
+               mul(qSb, add(mul(c4, Cl), mul(c9, Cn))))
+    # (8)
+    qs_rc = add(mul(q, sph), mul(r, cph))
+    phidot = add(pp, mul(op("tan", th), qs_rc))
+    thetadot = sub(mul(q, cph), mul(r, sph))
+    psidot = div(qs_rc, cth)
+    # (9)
+    sps, cps = op("sin", e["psi"]), op("cos", e["psi"])
+    xedot = add(add(mul(u, mul(cps, cth)), mul(v, sub(mul(cps, mul(sth, sph)), mul(sps, cph)))),
+                mul(w, add(mul(cps, mul(sth, cph)), mul(sps, sph))))
+    yedot = add(add(mul(u, mul(sps, cth)), mul(v, add(mul(sps, mul(sth, sph)), mul(cps, cph)))),
+                mul(w, sub(mul(sps, mul(sth, cph)), mul(cps, sph))))
+    hdot = sub(sub(mul(u, sth), mul(v, mul(cth, sph))), mul(w, mul(cth, cph)))
+    # (10)
+    mg = mul(mass, g)
+    ax, ay, az = div(fx, mg), div(fy, mg), div(fz, mg)
+    outs = {"ax": ax, "ay": ay, "az": az, "nz": op("neg", az), "mach": e["mach"], "qbar": e["qbar"],
+            "rho": e["rho"], "alpha_deg": e["alpha_deg"], "beta_deg": e["beta_deg"],
+            "gamma": op("asin", op("max", K(-1.0), op("min", K(1.0), div(hdot, vt)))),
+            "udot": udot, "vdot": vdot, "wdot": wdot}
+    return [vtdot, alphadot, betadot, phidot, thetadot, psidot, pdot, qdot, rdot, xedot, yedot, hdot], outs

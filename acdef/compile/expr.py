@@ -1,0 +1,206 @@
+"""The acdef expression language, parsed into the IR.
+
+Grammar (a safe subset of Python expression syntax, parsed with :mod:`ast`; nothing is
+ever evaluated by Python): numbers, names, ``+ - * / **``, unary ``-``, comparisons
+``< <= > >= == !=`` (chains allowed), ``and or not``, ``a if c else b``, and calls of
+built-in functions, tables and polynomials.  Only the node types listed here are
+accepted, so no Python name or attribute is reachable.
+
+Built-in functions: ``where(c, a, b)``, ``piecewise(c1, v1, c2, v2, ..., otherwise)``,
+``abs sign min max clip(x, lo, hi) sqrt exp log log10 sin cos tan asin acos atan atan2
+floor ceil``, ``deg(x)`` (rad -> deg), ``rad(x)`` (deg -> rad).
+"""
+
+from __future__ import annotations
+
+import ast
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from acdef.ir import DEG, OPS, Program
+
+FUNCS_1 = {"abs", "sign", "sqrt", "exp", "log", "log10", "sin", "cos", "tan", "asin", "acos", "atan",
+           "floor", "ceil"}
+FUNCS = FUNCS_1 | {"min", "max", "atan2", "where", "piecewise", "clip", "deg", "rad"}
+
+_BINOPS = {ast.Add: "add", ast.Sub: "sub", ast.Mult: "mul", ast.Div: "div", ast.Pow: "pow"}
+_CMPOPS = {ast.Lt: "lt", ast.LtE: "le", ast.Gt: "gt", ast.GtE: "ge", ast.Eq: "eq", ast.NotEq: "ne"}
+
+
+class ExprError(Exception):
+    """A problem in one expression; ``col`` is the 0-based offset inside the text."""
+
+    def __init__(self, message: str, col: int = 0, code: str = "expression"):
+        super().__init__(message)
+        self.col = col
+        self.code = code
+
+
+@dataclass
+class Resolver:
+    """How names and calls inside an expression map to IR nodes.
+
+    ``name(n)`` returns a node index or ``None`` if unknown; ``call(n, args)`` returns a
+    node index for a table/polynomial call, or ``None`` if ``n`` is not callable; it raises
+    :class:`ExprError` on wrong arity.  ``known`` lists names for "did you mean" hints.
+    """
+
+    name: Callable[[str], int | None]
+    call: Callable[[str, list[int]], int | None]
+    known: Callable[[], list[str]]
+
+
+#: Python frames the emitter may use (each nesting level of an expression takes two or three)
+_DEPTH = 20000
+
+
+def parse(text: str) -> ast.expr:
+    try:
+        tree = ast.parse(text.strip(), mode="eval")
+    except SyntaxError as exc:
+        raise ExprError(f"syntax error in expression: {exc.msg}", (exc.offset or 1) - 1, "syntax") from None
+    except (RecursionError, MemoryError):
+        raise ExprError("expression is nested too deeply (split it into variables)", 0, "too_deep") from None
+    return tree.body
+
+
+def _hint(name: str, known: list[str]) -> str:
+    import difflib
+
+    close = difflib.get_close_matches(name, known, n=3, cutoff=0.7)
+    return f" (did you mean {', '.join(close)}?)" if close else ""
+
+
+def compile_expr(text: str, prog: Program, res: Resolver) -> int:
+    """Parse ``text`` and emit its nodes into ``prog``; return the root node index."""
+    import sys
+
+    tree = parse(text)
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(old, _DEPTH))
+    try:
+        return _Emitter(prog, res).emit(tree)
+    except RecursionError:
+        raise ExprError("expression is nested too deeply (split it into variables)", 0, "too_deep") from None
+    finally:
+        sys.setrecursionlimit(old)
+
+
+class _Emitter:
+    def __init__(self, prog: Program, res: Resolver):
+        self.p = prog
+        self.r = res
+
+    def emit(self, n: ast.expr) -> int:
+        p = self.p
+        if isinstance(n, ast.Constant):
+            if isinstance(n.value, bool) or not isinstance(n.value, (int, float)):
+                raise ExprError(f"only numbers are allowed as literals, not {n.value!r}", n.col_offset, "literal")
+            return p.const(float(n.value))
+        if isinstance(n, ast.Name):
+            i = self.r.name(n.id)
+            if i is None:
+                if n.id in FUNCS:
+                    raise ExprError(f"'{n.id}' is a function; call it as {n.id}(...)", n.col_offset, "not_value")
+                raise ExprError(f"unknown name '{n.id}'" + _hint(n.id, self.r.known()), n.col_offset,
+                                "unknown_name")
+            return i
+        if isinstance(n, ast.UnaryOp):
+            a = self.emit(n.operand)
+            if isinstance(n.op, ast.USub):
+                return p.op("neg", a)
+            if isinstance(n.op, ast.UAdd):
+                return a
+            if isinstance(n.op, ast.Not):
+                return p.op("not", a)
+        if isinstance(n, ast.BinOp) and type(n.op) in _BINOPS:
+            return p.op(_BINOPS[type(n.op)], self.emit(n.left), self.emit(n.right))
+        if isinstance(n, ast.BoolOp):
+            name = "and" if isinstance(n.op, ast.And) else "or"
+            acc = self.emit(n.values[0])
+            for v in n.values[1:]:
+                acc = p.op(name, acc, self.emit(v))
+            return acc
+        if isinstance(n, ast.Compare):
+            left = self.emit(n.left)
+            acc = None
+            for op, right_n in zip(n.ops, n.comparators):
+                if type(op) not in _CMPOPS:
+                    raise ExprError("unsupported comparison", n.col_offset, "syntax")
+                right = self.emit(right_n)
+                c = p.op(_CMPOPS[type(op)], left, right)
+                acc = c if acc is None else p.op("and", acc, c)
+                left = right
+            return acc
+        if isinstance(n, ast.IfExp):
+            return p.op("where", self.emit(n.test), self.emit(n.body), self.emit(n.orelse))
+        if isinstance(n, ast.Call):
+            return self.call(n)
+        raise ExprError(f"'{ast.unparse(n)}' is not allowed in an expression", getattr(n, "col_offset", 0),
+                        "syntax")
+
+    def call(self, n: ast.Call) -> int:
+        p = self.p
+        if not isinstance(n.func, ast.Name) or n.keywords:
+            raise ExprError("only calls of named functions with positional arguments are allowed",
+                            n.col_offset, "syntax")
+        f = n.func.id
+        if f not in FUNCS and f not in self.r.known():
+            raise ExprError(f"unknown function '{f}'" + _hint(f, sorted(FUNCS) + self.r.known()), n.col_offset,
+                            "unknown_name")
+        args = [self.emit(a) for a in n.args]
+        k = len(args)
+
+        def need(m: int | str) -> None:
+            ok = (k == m) if isinstance(m, int) else eval_arity(m, k)
+            if not ok:
+                raise ExprError(f"{f}() takes {m} argument{'s' if m != 1 else ''}, got {k}", n.col_offset, "arity")
+
+        if f in FUNCS_1:
+            need(1)
+            return p.op(f, *args)
+        if f in ("atan2",):
+            need(2)
+            return p.op(f, *args)
+        if f in ("min", "max"):
+            need(">=2")
+            acc = args[0]
+            for a in args[1:]:
+                acc = p.op(f, acc, a)
+            return acc
+        if f == "where":
+            need(3)
+            return p.op("where", *args)
+        if f == "clip":
+            need(3)
+            return p.op("min", p.op("max", args[0], args[1]), args[2])
+        if f == "deg":
+            need(1)
+            return p.op("mul", args[0], p.const(DEG))
+        if f == "rad":
+            need(1)
+            return p.op("mul", args[0], p.const(1.0 / DEG))
+        if f == "piecewise":
+            if k < 3 or k % 2 == 0:
+                raise ExprError("piecewise(c1, v1, ..., otherwise) takes an odd number (>= 3) of arguments",
+                                n.col_offset, "arity")
+            acc = args[-1]
+            for j in range(k - 3, -1, -2):
+                acc = p.op("where", args[j], args[j + 1], acc)
+            return acc
+        try:
+            i = self.r.call(f, args)
+        except ExprError as exc:
+            exc.col = n.col_offset
+            raise
+        if i is None:
+            raise ExprError(f"unknown function '{f}'" + _hint(f, sorted(FUNCS) + self.r.known()), n.col_offset,
+                            "unknown_name")
+        return i
+
+
+def eval_arity(spec: str, k: int) -> bool:
+    return k >= int(spec[2:])
+
+
+assert set(FUNCS_1) <= set(OPS)

@@ -1,0 +1,120 @@
+"""Static check cases (like DAVE-ML staticShots): set inputs, compare named outputs."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from acdef.compile import build
+from acdef.compile import eom
+from acdef.errors import Issue
+from acdef.dynamics.plant import Plant
+
+_GEOMETRY = ("S", "b", "cbar")
+_MASS = ("weight", "Ix", "Iy", "Iz", "Ixz", "xcg", "xcg_ref", "h_eng")
+
+
+@dataclass
+class CheckResult:
+    name: str
+    passed: bool
+    errors: dict[str, float]  # output -> |actual - expected|
+    actual: dict[str, float]
+    expected: dict[str, float]
+    tolerance: dict[str, float]
+
+    def worst(self) -> tuple[str, float]:
+        if not self.errors:
+            return "", 0.0
+        k = max(self.errors, key=lambda n: (self.errors[n] / self.tolerance[n]) if self.tolerance[n] else 0)
+        return k, self.errors[k]
+
+
+@dataclass
+class CheckPoint:
+    """A check case's inputs resolved: the state and control vectors, mass/geometry changes,
+    overridden derived quantities, and every model output there."""
+
+    x: np.ndarray
+    u: np.ndarray
+    geometry: dict[str, float]
+    mass: dict[str, float]
+    overrides: dict[str, float]
+    outputs: dict[str, float]
+
+
+class CheckEvaluator:
+    """Evaluates check-case inputs on an aircraft; variants (other mass, overrides) are built once."""
+
+    def __init__(self, built: build.Built):
+        self.built = built
+        self.states = [s.name for s in built.states]
+        self.control_names = [c.name for c in built.controls]
+        self.controls = {c.name: c.name for c in built.controls} | {c.symbol: c.name for c in built.controls}
+        self._plants: dict = {}
+
+    def unknown(self, inputs: dict[str, float]) -> list[str]:
+        """Input names that are no state, control, mass/geometry name or derived quantity."""
+        ok = set(self.states) | set(self.controls) | {"alpha_deg", "beta_deg"} | set(_GEOMETRY) | set(_MASS)
+        return [n for n in inputs if n not in ok and n not in eom.DERIVED]
+
+    def point(self, inputs: dict[str, float]) -> CheckPoint:
+        b, ac = self.built, self.built.aircraft
+        x = Plant(b).default_x()
+        x[0] = ac.trim.vt
+        u = np.zeros(len(b.controls))
+        geo, mass, over = {}, {}, {}
+        for n, v in inputs.items():
+            if n in self.states:
+                x[self.states.index(n)] = v
+            elif n in ("alpha_deg", "beta_deg"):
+                x[self.states.index(n[:-4])] = math.radians(v)
+            elif n in self.controls:
+                u[self.control_names.index(self.controls[n])] = v
+            elif n in _GEOMETRY:
+                geo[n] = v
+            elif n in _MASS:
+                mass[n] = v
+            elif n in eom.DERIVED:
+                over[n] = v
+            else:
+                raise KeyError(n)
+        key = (tuple(sorted(geo.items())), tuple(sorted(mass.items())), tuple(sorted(over)))
+        if key not in self._plants:
+            variant = ac.model_copy(update={"geometry": ac.geometry.model_copy(update=geo),
+                                            "mass": ac.mass.model_copy(update=mass)})
+            self._plants[key] = Plant(build.Builder(variant, b.located, b.path, tuple(sorted(over))).run())
+        vals = self._plants[key]._all_outputs(np.concatenate([x, u, [over[n] for n in sorted(over)]]))
+        return CheckPoint(x, u, geo, mass, over, vals)
+
+
+def run_checks(built: build.Built) -> tuple[list[CheckResult], list[Issue]]:
+    """Run every check of an aircraft; unknown input/output names come back as located issues."""
+    results: list[CheckResult] = []
+    issues: list[Issue] = []
+    ev = CheckEvaluator(built)
+    for k, chk in enumerate(built.aircraft.checks):
+        loc = ("checks", k)
+        bad = ev.unknown(chk.inputs)
+        for n in bad:
+            issues.append(built.located.issue(f"check input '{n}' is not a state, control, mass/geometry"
+                                              " name or derived quantity", loc + ("inputs", n), "unknown_name"))
+        missing = [n for n in chk.expected if n not in built.program.outputs]
+        for n in missing:
+            issues.append(built.located.issue(f"check output '{n}' is not an output of the model",
+                                              loc + ("expected", n), "unknown_name"))
+        if bad or missing:
+            continue
+        vals = ev.point(chk.inputs).outputs
+        tol = chk.tolerance if isinstance(chk.tolerance, dict) else {}
+        errs, actual, tols = {}, {}, {}
+        for n, want in chk.expected.items():
+            got = float(vals[n])
+            actual[n] = got
+            errs[n] = abs(got - want)
+            tols[n] = tol.get(n, chk.tolerance if not isinstance(chk.tolerance, dict) else 1e-6)
+        passed = all(errs[n] <= tols[n] for n in errs)
+        results.append(CheckResult(chk.name, passed, errs, actual, dict(chk.expected), tols))
+    return results, issues

@@ -1,0 +1,890 @@
+"""acdef aircraft -> DAVE-ML 2.0 ``DAVEfunc`` (and a dependency-free DTD validator).
+
+The exported file is one static function of the aircraft's inputs:
+
+* inputs (``isInput``): the 12 rigid-body states (AIAA names: trueAirspeed, angleOfAttack, ... in
+  ft, rad, s), the engines' power-level states, declared states (``isState``), the controls, the
+  atmosphere (mach, dynamicPressure, airDensity: DAVE-ML models take these from the simulation;
+  acdef computes them from eq. (12)), the c.g. position (vrsPositionOfCm_X, initialValue =
+  mass.xcg) and any mass/geometry value a check case overrides;
+* calculations: the acdef builtins the model uses (alpha_deg, b2v, phat, u, theta_used, ...)
+  written from the same IR the solver evaluates; constants (``initialValue``); variables,
+  coefficients (AIAA output names), ``outputs``; per engine its constants, variables, command,
+  power derivative and thrust (``main.thrust`` etc.), the total thrust (thrustBodyForce_X);
+  declared states' derivatives (``isStateDeriv``) and trim values;
+* geometry and mass as constant outputs (referenceWingArea, totalWeight, bodyMomentOfInertia_Roll,
+  ...), tables as ``breakpointDef`` + ``griddedTableDef`` + one ``function`` per distinct call
+  (``extrapolate`` both for linear axes, neither with min/max = the breakpoint range for clamped
+  ones), polynomials expanded into MathML, provenance as ``reference``/``documentRef``, check
+  cases as ``staticShot`` (every input listed, with the values acdef derives for mach, qbar, rho).
+
+Everything acdef needs to rebuild the same aircraft and DAVE-ML has no element for (control
+limits and symbols, state/engine bindings, trim condition, reference list, notes) is written as a
+last description line ``acdef-binding: {json}``, which :mod:`acdef.interop.daveml.importer` reads.
+
+Not expressible, so reported as warnings: ``extrapolate: error`` axes (exported as neither =
+clamp), and check outputs that are equations-of-motion results (xdot.*, nz, ...).
+"""
+
+from __future__ import annotations
+
+import ast
+import copy
+import datetime as _dt
+import json
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+
+from acdef.compile import build
+from acdef.compile import eom
+from acdef.errors import Issue, ModelError
+from acdef.compile.expr import parse
+from acdef.ir import Program
+from acdef.format.model import Engine, Polynomial
+from acdef.format.yamlio import load_yaml
+from acdef.interop.daveml import mathml as M
+from acdef.interop.daveml.importer import MARK
+from acdef.interop.daveml.mathml import XNode, apply, ci, cn, el, fmt
+
+DAVEML_NS = "http://daveml.org/2010/DAVEML"
+DOCTYPE = ('<!DOCTYPE DAVEfunc PUBLIC "-//AIAA//DTD for Flight Dynamic Models - Functions 2.0//EN"\n'
+           '          "http://www.daveml.org/DTDs/2p0/DAVEfunc.dtd">')
+_MONO = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\^\s*(\d+))?\s*$")
+
+STATE_NAMES = {"vt": ("trueAirspeed", "ft_s"), "alpha": ("angleOfAttack", "rad"), "beta": ("angleOfSideslip", "rad"),
+               "phi": ("eulerAngle_Roll", "rad"), "theta": ("eulerAngle_Pitch", "rad"),
+               "psi": ("eulerAngle_Yaw", "rad"), "p": ("bodyAngularRate_Roll", "rad_s"),
+               "q": ("bodyAngularRate_Pitch", "rad_s"), "r": ("bodyAngularRate_Yaw", "rad_s"),
+               "xe": ("flatEarthPosition_X", "ft"), "ye": ("flatEarthPosition_Y", "ft"), "h": ("altitudeMSL", "ft")}
+ATMOSPHERE = {"mach": ("mach", "nd"), "qbar": ("dynamicPressure", "lbf_ft2"), "rho": ("airDensity", "slug_ft3")}
+COEF_NAMES = {"CX": "aeroBodyForceCoefficient_X", "CY": "aeroBodyForceCoefficient_Y",
+              "CZ": "aeroBodyForceCoefficient_Z", "Cl": "aeroBodyMomentCoefficient_Roll",
+              "Cm": "aeroBodyMomentCoefficient_Pitch", "Cn": "aeroBodyMomentCoefficient_Yaw",
+              "CL": "totalCoefficientOfLift", "CD": "totalCoefficientOfDrag", "CA": "aeroAxialForceCoefficient",
+              "CN": "aeroNormalForceCoefficient"}
+GEOMETRY = {"S": ("referenceWingArea", "ft2"), "b": ("referenceWingSpan", "ft"), "cbar": ("referenceWingChord", "ft")}
+MASS = {"weight": ("totalWeight", "lbf"), "mass": ("totalMass", "slug"), "Ix": ("bodyMomentOfInertia_Roll", "slugft2"),
+        "Iy": ("bodyMomentOfInertia_Pitch", "slugft2"), "Iz": ("bodyMomentOfInertia_Yaw", "slugft2"),
+        "Ixz": ("bodyProductOfInertia_ZX", "slugft2"), "xcg": ("vrsPositionOfCm_X", "fracMAC"),
+        "xcg_ref": ("vrsPositionOfMrc_X", "fracMAC"), "h_eng": ("bodyEngineAngularMomentum_X", "slugft2_s")}
+SURFACES = {"elevator": "elevatorDeflection", "aileron": "aileronDeflection", "rudder": "rudderDeflection"}
+IR_BUILTINS = ("alpha_deg", "beta_deg", "b2v", "cq2v", "phat", "qhat", "rhat", "u", "v", "w", "theta_used")
+_UNITS = {"deg": "deg", "rad": "rad", "ft/s": "ft_s", "rad/s": "rad_s", "ft": "ft", "percent": "pct", "nd": "nd",
+          "": "nd", "lb": "lbf"}
+
+_IR_OP = {"add": "plus", "sub": "minus", "mul": "times", "div": "divide", "pow": "power", "neg": "minus",
+          "lt": "lt", "le": "leq", "gt": "gt", "ge": "geq", "eq": "eq", "ne": "neq", "and": "and", "or": "or",
+          "not": "not", "abs": "abs", "min": "min", "max": "max", "sqrt": "root", "exp": "exp", "log": "ln",
+          "log10": "log", "sin": "sin", "cos": "cos", "tan": "tan", "asin": "arcsin", "acos": "arccos",
+          "atan": "arctan", "floor": "floor", "ceil": "ceiling"}
+
+
+def _units(u: str) -> str:
+    return _UNITS.get(u.strip(), u.strip() or "nd")
+
+
+@dataclass
+class VDef:
+    varID: str
+    name: str
+    units: str
+    description: str = ""
+    marker: dict | None = None
+    calc: XNode | None = None
+    initial: float | None = None
+    is_input: bool = False
+    is_state: bool = False
+    is_deriv: bool = False
+    is_output: bool = False
+    std: bool = False
+    source: str | None = None
+    deps: set[str] = field(default_factory=set)
+
+
+class _Scope:
+    def __init__(self, key: str, prefix: str, spec, constants: dict[str, float], locals_: dict[str, str]):
+        self.key, self.prefix, self.spec = key, prefix, spec
+        self.constants = constants
+        self.locals = locals_
+        self.vars = dict(spec.variables)
+        self.coeffs = dict(getattr(spec, "coefficients", {}))
+        self.tables = dict(spec.tables)
+        self.polys = dict(spec.polynomials)
+
+
+class Exporter:
+    def __init__(self, built: build.Built):
+        self.built = built
+        self.ac = built.aircraft
+        self.prog = built.program
+        self.warnings: list[str] = []
+        self.ids: set[str] = set()
+        self.vdefs: dict[str, VDef] = {}
+        self.bpdefs: list[XNode] = []
+        self.gtdefs: list[XNode] = []
+        self.functions: list[XNode] = []
+        self.calls: dict[tuple, str] = {}
+        self.args: dict[tuple, str] = {}
+        self.gt_ids: dict[tuple, str] = {}
+        self.bp_ids: dict[tuple, str] = {}
+        self.tdata = {t.name: t for t in self.prog.tables}
+        self.date = _dt.date.today().isoformat()
+        self.controls = {c.name: c for c in self.ac.controls}
+        self.ctrl_of = {c.name: c.name for c in self.ac.controls} | {c.symbol: c.name for c in self.ac.controls}
+        self.engines: list[tuple[Any, Engine, Path]] = []
+        for e in self.ac.engines:
+            path = built.engine_files[e.name]
+            self.engines.append((e, Engine.model_validate(load_yaml(path).data), path))
+        self.overridden = self._check_overrides()
+        self.refs = self._references()
+        self._derived_ir()
+
+    # -- ids --
+    def new_id(self, want: str) -> str:
+        c, k = want, 2
+        while c in self.ids:
+            c, k = f"{want}_{k}", k + 1
+        self.ids.add(c)
+        return c
+
+    def _references(self) -> dict[str, dict]:
+        refs: dict[str, dict] = {}
+        for r in self.ac.meta.references:
+            refs[r.id] = r.model_dump(exclude_none=True)
+        for e, spec, _ in self.engines:
+            for r in spec.meta.references:
+                if r.id not in refs:
+                    refs[r.id] = r.model_dump(exclude_none=True)
+        # reference XML ids must not clash with any varID: reserve every name the model may use first
+        names = {s.name for s in self.built.states} | {c.name for c in self.ac.controls} | set(self.ac.variables)
+        names |= set(self.ac.coefficients) | set(self.ac.outputs) | set(eom.BUILTIN_NAMES) | set(IR_BUILTINS)
+        names |= {n for blk in self.ac.constants for n in blk.values} | {f"thrust_{e.name}" for e in self.ac.engines}
+        names |= {n for n in self.ac.tables} | {n for n in self.ac.polynomials}
+        self.ref_xml: dict[str, str] = {}
+        for rid in refs:
+            xid = rid if rid not in names else f"{rid}_ref"
+            while xid in names or xid in self.ids:
+                xid += "_"
+            self.ids.add(xid)
+            self.ref_xml[rid] = xid
+            refs[rid]["xml"] = xid
+        return refs
+
+    def _check_overrides(self) -> set[str]:
+        out = set()
+        for c in self.ac.checks:
+            for n in c.inputs:
+                if n in eom.DERIVED and n not in ("alpha_deg", "beta_deg"):
+                    out.add(n)
+        return out
+
+    def _derived_ir(self) -> None:
+        names = [s.name for s in self.built.states] + [c.name for c in self.ac.controls]
+        p = Program(inputs=names)
+        env = {s.name: p.input(s.name) for s in self.built.states}
+        self.dprog = p
+        self.dnodes = eom.derived_quantities(p, env, self.ac, {})
+        self.dstop = {}
+        for n, i in self.dnodes.items():
+            if p.nodes[i].kind != "const" and n in IR_BUILTINS:
+                self.dstop.setdefault(i, n)
+        for s in self.built.states:
+            self.dstop[env[s.name]] = s.name
+
+    # -- variableDefs --
+    def add(self, v: VDef) -> str:
+        self.vdefs[v.varID] = v
+        return v.varID
+
+    def builtin(self, name: str) -> str:
+        """varID of an acdef builtin (defining it on first use)."""
+        if name in self.vdefs:
+            return name
+        ac = self.ac
+        if name in STATE_NAMES:
+            raise AssertionError("states are defined up front")
+        if name in ATMOSPHERE or name in self.overridden and name in eom.DERIVED and name not in GEOMETRY \
+                and name not in MASS:
+            aiaa, units = ATMOSPHERE.get(name, (name, "nd"))
+            self.ids.add(name)
+            return self.add(VDef(name, aiaa, units, f"{eom.DERIVED.get(name, name)}; supplied by the simulation"
+                                 " (acdef computes it from the state and its eq. (12) atmosphere)",
+                                 {"role": "builtin", "name": name}, is_input=True, std=name in ATMOSPHERE))
+        if name in GEOMETRY:
+            aiaa, units = GEOMETRY[name]
+            self.ids.add(name)
+            val = getattr(ac.geometry, name)
+            return self.add(VDef(name, aiaa, units, f"reference geometry {name}",
+                                 {"role": "geometry", "field": name, "source": ac.geometry.source}, initial=val,
+                                 is_input=name in self.overridden, is_output=name not in self.overridden, std=True,
+                                 source=ac.geometry.source))
+        if name in MASS:
+            aiaa, units = MASS[name]
+            self.ids.add(name)
+            val = ac.mass.weight / eom.G0 if name == "mass" else getattr(ac.mass, name)
+            inp = name in self.overridden or name == "xcg"
+            return self.add(VDef(name, aiaa, units, f"mass property {name}: {eom.DERIVED.get(name, '')}",
+                                 {"role": "mass", "field": name, "source": ac.mass.source}, initial=val,
+                                 is_input=inp, is_output=not inp, std=name not in ("weight", "h_eng"),
+                                 source=ac.mass.source))
+        if name in ("g", "pi"):
+            self.ids.add(name)
+            return self.add(VDef(name, name, "ft_s2" if name == "g" else "nd", eom.DERIVED[name],
+                                 {"role": "builtin", "name": name}, initial=eom.G0 if name == "g" else math.pi))
+        if name in IR_BUILTINS:
+            self.ids.add(name)
+            deps: set[str] = set()
+            node = self.ir_math(self.dnodes[name], deps, top=True)
+            units = {"alpha_deg": "deg", "beta_deg": "deg", "b2v": "s", "cq2v": "s", "u": "ft_s", "v": "ft_s",
+                     "w": "ft_s", "theta_used": "rad"}.get(name, "nd")
+            return self.add(VDef(name, name, units, f"{eom.DERIVED[name]} (acdef builtin)",
+                                 {"role": "builtin", "name": name}, calc=node, deps=deps))
+        if name == "thrust" or name.startswith("thrust_"):
+            self.ids.add(name)
+            deps = set()
+            if name == "thrust":
+                parts = [ci(self.builtin(f"thrust_{e.name}")) for e, _, _ in self.engines]
+                deps = {f"thrust_{e.name}" for e, _, _ in self.engines}
+                calc = cn(0.0) if not parts else (parts[0] if len(parts) == 1 else apply("plus", *parts))
+                if len(parts) > 2:  # left-nested as Program.sum
+                    acc = parts[0]
+                    for x in parts[1:]:
+                        acc = apply("plus", acc, x)
+                    calc = acc
+                return self.add(VDef(name, "thrustBodyForce_X", "lbf", "total thrust along +x body",
+                                     {"role": "builtin", "name": name}, calc=calc, is_output=True, std=True,
+                                     deps=deps))
+            e = next(e for e, _, _ in self.engines if f"thrust_{e.name}" == name)
+            tid = f"{e.name}.thrust"
+            return self.add(VDef(name, name, "lbf", f"thrust of engine {e.name} times its scale {e.scale:g}",
+                                 {"role": "builtin", "name": name}, calc=apply("times", ci(tid), cn(e.scale)),
+                                 deps={tid}))
+        raise KeyError(name)
+
+    def ir_math(self, i: int, deps: set[str], top: bool = False) -> XNode:
+        p = self.dprog
+        n = p.nodes[i]
+        if not top and i in self.dstop:
+            name = self.dstop[i]
+            deps.add(self.builtin(name) if name not in STATE_NAMES else name)
+            return ci(name)
+        if n.kind == "const":
+            return cn(n.value)
+        if n.kind == "input":
+            deps.add(n.op)
+            return ci(n.op)
+        args = [self.ir_math(a, deps) for a in n.args]
+        if n.op == "where":
+            return el("apply", M.piecewise([(args[1], args[0])], args[2]))
+        if n.op == "sign":
+            return el("apply", M.sign(args[0]))
+        if n.op == "atan2":
+            return M.atan2(*args)
+        return apply(_IR_OP[n.op], *args)
+
+    # -- expressions --
+    def resolver(self, sc: _Scope, deps: set[str]):
+        def name(n: str) -> XNode:
+            vid = self.resolve(sc, n)
+            deps.add(vid)
+            return ci(vid)
+
+        def call(f: str, args: list[XNode], asts: list[ast.expr]) -> XNode:
+            if f in sc.tables:
+                return ci(self.table_call(sc, f, args, asts, deps))
+            if f in sc.polys:
+                return self.polynomial(sc.polys[f], args)
+            raise M.MathMLError(f"unknown function '{f}'")
+
+        return name, call
+
+    def resolve(self, sc: _Scope, n: str) -> str:
+        if n in sc.locals:
+            return sc.locals[n]
+        if n in sc.constants or n in sc.vars or n in sc.coeffs:
+            return sc.prefix + n
+        if n in STATE_NAMES or any(s.name == n for s in self.built.states):
+            return n
+        if n in self.ctrl_of:
+            return self.ctrl_of[n]
+        return self.builtin(n)
+
+    def expr(self, sc: _Scope, text: str, deps: set[str]) -> XNode:
+        name, call = self.resolver(sc, deps)
+        return M.from_ast(parse(text), name, call)
+
+    def polynomial(self, pl: Polynomial, args: list[XNode]) -> XNode:
+        env = dict(zip(pl.variables, args))
+        pieces = []
+        for piece in pl.pieces:
+            terms = []
+            for mono, coef in piece.terms.items():
+                factors = [cn(coef)]
+                if mono.strip() != "1":
+                    for fac in mono.split("*"):
+                        m = _MONO.match(fac)
+                        factors += [copy.deepcopy(env[m.group(1)]) for _ in range(int(m.group(2) or 1))]
+                terms.append(factors[0] if len(factors) == 1 else apply("times", *factors))
+            s = cn(0.0) if not terms else (terms[0] if len(terms) == 1 else apply("plus", *terms))
+            pieces.append((piece.upto, s))
+        if len(pieces) == 1:
+            return pieces[0][1]
+        sel = env[pl.piecewise_on]
+        pairs = [(node, apply("leq", copy.deepcopy(sel), cn(upto))) for upto, node in pieces[:-1]]
+        return el("apply", M.piecewise(pairs, pieces[-1][1]))
+
+    def table_call(self, sc: _Scope, tname: str, args: list[XNode], asts: list[ast.expr], deps: set[str]) -> str:
+        t = sc.tables[tname]
+        arg_ids = []
+        for k, (a, a_ast) in enumerate(zip(args, asts)):
+            if a.tag == "ci":
+                arg_ids.append(a.text)
+                continue
+            key = (sc.key, ast.dump(a_ast))
+            if key not in self.args:
+                vid = self.new_id(f"{sc.prefix}{tname}_arg{k + 1}")
+                adeps: set[str] = set()
+                node = self.expr(sc, ast.unparse(a_ast), adeps)
+                self.add(VDef(vid, vid, "nd", f"argument {k + 1} ({t.axes[k].name}) of table {tname}: "
+                              f"{ast.unparse(a_ast)}", self.vmark(sc, vid), calc=node, deps=adeps))
+                self.args[key] = vid
+            arg_ids.append(self.args[key])
+        ckey = (sc.key, tname, tuple(arg_ids))
+        if ckey in self.calls:
+            deps.add(self.calls[ckey])
+            return self.calls[ckey]
+        gt = self.gridded(sc, tname)
+        td = self.tdata[sc.prefix + tname]
+        out = self.new_id(f"{sc.prefix}{tname}_v")
+        self.calls[ckey] = out
+        self.add(VDef(out, out, _units(t.units), f"table {tname}({', '.join(arg_ids)})"
+                      + (f": {t.description}" if t.description else ""), self.vmark(sc, out),
+                      deps=set(arg_ids)))
+        fn = el("function", name=self.new_id(f"{sc.prefix}{tname}_fn"))
+        fn.children.append(el("description", text=f"acdef table {sc.prefix}{tname} called with"
+                                                   f" ({', '.join(arg_ids)})"))
+        for k, (vid, mode, bp) in enumerate(zip(arg_ids, td.extrapolate, td.breakpoints)):
+            attrs = {"varID": vid}
+            if mode == "linear":
+                attrs["extrapolate"] = "both"
+            else:
+                attrs.update({"min": fmt(bp[0]), "max": fmt(bp[-1]), "extrapolate": "neither"})
+                if mode == "error":
+                    self.warnings.append(f"table {sc.prefix}{tname} axis {k + 1}: extrapolate 'error' has no DAVE-ML"
+                                         " equivalent; exported as extrapolate=\"neither\" (clamp)")
+            attrs["interpolate"] = "linear"
+            fn.children.append(el("independentVarRef", **attrs))
+        fn.children.append(el("dependentVarRef", varID=out))
+        fn.children.append(el("functionDefn", el("griddedTableRef", gtID=gt), name=f"{sc.prefix}{tname}"))
+        self.functions.append(fn)
+        deps.add(out)
+        return out
+
+    def gridded(self, sc: _Scope, tname: str) -> str:
+        key = (sc.key, tname)
+        if key in self.gt_ids:
+            return self.gt_ids[key]
+        t = sc.tables[tname]
+        td = self.tdata[sc.prefix + tname]
+        gid = self.new_id(f"{sc.prefix}{tname}_table")
+        self.gt_ids[key] = gid
+        bprefs = []
+        for k, (ax, bp) in enumerate(zip(t.axes, td.breakpoints)):
+            if isinstance(ax.breakpoints, str):
+                bkey = (sc.key, ax.breakpoints)
+                want = f"{sc.prefix}{ax.breakpoints}"
+                bpspec = sc.spec.breakpoints[ax.breakpoints]
+                units = bpspec.units
+            else:
+                bkey = (sc.key, tname, k)
+                want = f"{sc.prefix}{tname}_{re.sub(r'[^A-Za-z0-9_]', '_', ax.name)}_bp"
+                units = ""
+            if bkey not in self.bp_ids:
+                bid = self.new_id(want)
+                self.bp_ids[bkey] = bid
+                node = el("breakpointDef", name=want, bpID=bid, units=units or "nd")
+                node.children.append(el("description", text=f"breakpoints of {ax.name}"))
+                node.children.append(el("bpVals", text=", ".join(fmt(x) for x in bp)))
+                self.bpdefs.append(node)
+            bprefs.append(el("bpRef", bpID=self.bp_ids[bkey]))
+        g = el("griddedTableDef", name=f"{sc.prefix}{tname}", gtID=gid, units=_units(t.units))
+        desc = (t.description + " " if t.description else "") + f"(acdef table {sc.prefix}{tname}; axes "
+        desc += ", ".join(f"{a.name} [{a.extrapolate}]" for a in t.axes) + ")"
+        g.children.append(el("description", text=desc))
+        g.children.append(self.provenance(t.source))
+        g.children.append(el("breakpointRefs", *bprefs))
+        vals = td.values.ravel()
+        n = td.values.shape[-1]
+        rows = [", ".join(fmt(x) for x in vals[i:i + n]) for i in range(0, len(vals), n)]
+        g.children.append(el("dataTable", text="\n" + ",\n".join(rows) + "\n"))
+        self.gtdefs.append(g)
+        return gid
+
+    def provenance(self, source: str) -> XNode:
+        return el("provenance", el("author", name="acdef export-daveml", org="acdef"),
+                  el("creationDate", date=self.date), el("documentRef", refID=self.ref_xml.get(source, source)))
+
+    @staticmethod
+    def vmark(sc: _Scope, vid: str) -> dict:
+        m = {"role": "variable", "name": vid.split(".")[-1]}
+        if sc.prefix:
+            m["engine"] = sc.key
+        return m
+
+    # -- the model --
+    def run(self) -> XNode:
+        ac = self.ac
+        for s in self.built.states[:12]:
+            aiaa, units = STATE_NAMES[s.name]
+            self.ids.add(s.name)
+            self.add(VDef(s.name, aiaa, units, s.description or f"state {s.name}",
+                          {"role": "state", "name": s.name}, is_input=True, is_state=True, std=True))
+        for e, spec, _ in self.engines:
+            self.ids.add(e.state)
+            self.add(VDef(e.state, e.state, "pct", f"power level of engine {e.name}, percent",
+                          {"role": "engine-state", "name": e.state, "engine": e.name}, is_input=True, is_state=True))
+        for s in ac.states:
+            self.ids.add(s.name)
+            self.add(VDef(s.name, s.name, s.units or "nd", s.description or f"state {s.name}",
+                          {"role": "state", "name": s.name, "declared": True, "initial": s.initial,
+                           "units": s.units}, is_input=True, is_state=True))
+        for c in ac.controls:
+            self.ids.add(c.name)
+            mk = {"role": "control"} | c.model_dump(exclude_none=True)
+            desc = (c.description or f"control {c.name}") + (
+                f" Symbol {c.symbol}; limits {c.min:g} to {c.max:g} {c.units} (applied by the simulation's trim and"
+                " time histories, not by this function).")
+            self.add(VDef(c.name, SURFACES.get(c.name, c.name), _units(c.units), desc, mk, is_input=True,
+                          std=c.name in SURFACES))
+        self.builtin("xcg")
+        for k in GEOMETRY:
+            self.builtin(k)
+        for k in MASS:
+            self.builtin(k)
+        # the aircraft's own names
+        consts = {n: v for blk in ac.constants for n, v in blk.values.items()}
+        sc = _Scope("", "", ac, consts, {})
+        for k, blk in enumerate(ac.constants):
+            for n, v in blk.values.items():
+                self.ids.add(n)
+                self.add(VDef(n, n, blk.units.get(n, "nd"), blk.description,
+                              {"role": "constant", "name": n, "source": blk.source, "block": k,
+                               "block_description": blk.description}, initial=v, source=blk.source))
+        for e, spec, _ in self.engines:
+            self.engine(e, spec)
+        for n, d in ac.variables.items():
+            self.ids.add(n)
+        for n in ac.coefficients:
+            self.ids.add(n)
+        for n in ac.outputs:
+            self.ids.add(n)
+        for n, d in ac.variables.items():
+            text = d if isinstance(d, str) else d.expr
+            deps: set[str] = set()
+            node = self.expr(sc, text, deps)
+            units = "" if isinstance(d, str) else d.units
+            desc = "" if isinstance(d, str) else d.description
+            self.add(VDef(n, n, _units(units), desc or f"acdef variable {n}", {"role": "variable", "name": n},
+                          calc=node, deps=deps))
+        for n, text in ac.coefficients.items():
+            deps = set()
+            node = self.expr(sc, text, deps)
+            self.add(VDef(n, COEF_NAMES[n], "nd", f"coefficient {n}", {"role": "coef", "name": n}, calc=node,
+                          deps=deps, is_output=True, std=n not in ("CA", "CN")))
+        for n, text in ac.outputs.items():
+            deps = set()
+            node = self.expr(sc, text, deps)
+            self.add(VDef(n, n, "nd", f"acdef output {n}", {"role": "output", "name": n}, calc=node, deps=deps,
+                          is_output=True))
+        for s in ac.states:
+            deps = set()
+            node = self.expr(sc, s.derivative, deps)
+            did = self.new_id(f"{s.name}_dot")
+            self.add(VDef(did, did, "nd", f"time derivative of state {s.name}", {"role": "derivative",
+                          "state": s.name}, calc=node, deps=deps, is_deriv=True, is_output=True))
+            if s.trim is not None:
+                deps = set()
+                node = self.expr(sc, s.trim, deps)
+                tid = self.new_id(f"{s.name}_trim")
+                self.add(VDef(tid, tid, "nd", f"value state {s.name} is held at in trim",
+                              {"role": "trim", "state": s.name}, calc=node, deps=deps, is_output=True))
+        for n in ("thrust",):
+            if self.engines:
+                self.builtin(n)
+        return self.document()
+
+    def engine(self, e, spec: Engine) -> None:
+        pre = f"{e.name}."
+        consts = {n: v for blk in spec.constants for n, v in blk.values.items()}
+        consts.update(e.parameters)
+        for n in list(consts) + list(spec.variables) + ["command", "power_dot", "thrust"]:
+            self.ids.add(pre + n)
+        sc = _Scope(e.name, pre, spec, consts,
+                    {"throttle": self.ctrl_of[e.throttle], "power": e.state, "command": pre + "command"})
+        for k, blk in enumerate(spec.constants):
+            for n in blk.values:
+                self.add(VDef(pre + n, pre + n, blk.units.get(n, "nd"), blk.description,
+                              {"role": "constant", "name": n, "engine": e.name, "source": blk.source, "block": k,
+                               "block_description": blk.description}, initial=consts[n], source=blk.source))
+        for n, d in spec.variables.items():
+            text = d if isinstance(d, str) else d.expr
+            deps: set[str] = set()
+            node = self.expr(sc, text, deps)
+            units = "" if isinstance(d, str) else d.units
+            desc = "" if isinstance(d, str) else d.description
+            self.add(VDef(pre + n, pre + n, _units(units), desc or f"variable {n} of engine {e.name}",
+                          {"role": "variable", "name": n, "engine": e.name}, calc=node, deps=deps))
+        for field_, role, units, what in (("command", "engine-command", "pct", "commanded power level"),
+                                          ("power_dot", "engine-power-dot", "pct_s", "power-level derivative"),
+                                          ("thrust", "engine-thrust", "lbf", "thrust before the scale factor")):
+            deps = set()
+            node = self.expr(sc, getattr(spec, field_), deps)
+            mk: dict[str, Any] = {"role": role, "engine": e.name}
+            if role == "engine-thrust":
+                mk |= {"state": e.state, "throttle": e.throttle, "scale": e.scale, "source": e.source,
+                       "power_units": spec.power_units,
+                       "meta": {"name": spec.meta.name, "description": spec.meta.description,
+                                "notes": spec.meta.notes,
+                                "references": [r.model_dump(exclude_none=True) for r in spec.meta.references]}}
+            self.add(VDef(pre + field_, pre + field_, units, f"engine {e.name}: {what}", mk, calc=node, deps=deps,
+                          is_output=True))
+
+    # -- XML --
+    def vnode(self, v: VDef) -> XNode:
+        attrs = {"name": v.name, "varID": v.varID, "units": v.units or "nd"}
+        if v.initial is not None:
+            attrs["initialValue"] = fmt(v.initial)
+        node = el("variableDef", **attrs)
+        desc = v.description.strip()
+        if v.marker is not None:
+            desc = (desc + "\n" if desc else "") + MARK + " " + json.dumps(v.marker, sort_keys=True)
+        if desc:
+            node.children.append(el("description", text=desc))
+        if v.source:
+            node.children.append(self.provenance(v.source))
+        if v.calc is not None:
+            node.children.append(el("calculation", el("math", v.calc, xmlns=M.MATHML_NS)))
+        for flag, tag in ((v.is_input, "isInput"), (v.is_state, "isState"), (v.is_deriv, "isStateDeriv"),
+                          (v.is_output, "isOutput"), (v.std, "isStdAIAA")):
+            if flag:
+                node.children.append(el(tag))
+        return node
+
+    def ordered(self) -> list[VDef]:
+        out, state = [], {}
+
+        def visit(vid: str) -> None:
+            if state.get(vid) == 2 or vid not in self.vdefs:
+                return
+            if state.get(vid) == 1:
+                raise ModelError([Issue(f"dependency cycle through '{vid}' while exporting", str(self.built.path))])
+            state[vid] = 1
+            for d in sorted(self.vdefs[vid].deps):
+                visit(d)
+            state[vid] = 2
+            out.append(self.vdefs[vid])
+
+        for vid in list(self.vdefs):
+            visit(vid)
+        return out
+
+    def header(self) -> XNode:
+        ac = self.ac
+        h = el("fileHeader", name=ac.meta.name)
+        h.children.append(el("author", name="acdef export-daveml", org="acdef"))
+        h.children.append(el("creationDate", date=self.date))
+        h.children.append(el("fileVersion", text=f"acdef export of {Path(self.built.path).name}"))
+        marker = {"acdef": 1, "name": ac.meta.name, "description": ac.meta.description, "notes": ac.meta.notes,
+                  "trim": ac.trim.model_dump(), "references": list(self.refs.values())}
+        text = (ac.meta.description.strip() + "\n" if ac.meta.description.strip() else "")
+        if ac.meta.notes.strip():
+            text += "Notes: " + ac.meta.notes.strip() + "\n"
+        text += ("Exported by acdef: a static function of the aircraft's states, controls, engine power levels"
+                 " and atmosphere; the 6-DOF equations of motion are not part of it.")
+        if self.warnings:
+            text += "\nExport warnings: " + " | ".join(self.warnings)
+        h.children.append(el("description", text=text + "\n" + MARK + " " + json.dumps(marker, sort_keys=True)))
+        for rid, r in self.refs.items():
+            m = re.search(r"\b(1[89]\d\d|20\d\d)\b", r["citation"])
+            attrs = {"refID": r["xml"], "author": "", "title": " ".join(r["citation"].split()),
+                     "date": m.group(1) if m else ""}
+            if r.get("url"):
+                attrs["href"] = r["url"]
+            node = el("reference", **attrs)
+            if "href" in attrs:  # xlink:href in the file
+                node.attrib = {("xlink:href" if k == "href" else k): v for k, v in attrs.items()}
+                node.attrib["xmlns:xlink"] = "http://www.w3.org/1999/xlink"
+            h.children.append(node)
+        return h
+
+    def checks(self) -> XNode | None:
+        from acdef.dynamics.checkcases import CheckEvaluator
+
+        ac = self.ac
+        if not ac.checks:
+            return None
+        shots = []
+        states = [s.name for s in self.built.states]
+        ev = CheckEvaluator(self.built)
+        out_ids = self.output_ids()
+        for chk in ac.checks:
+            pt = ev.point(chk.inputs)
+            x, u, geo, mass, over, vals = pt.x, pt.u, pt.geometry, pt.mass, pt.overrides, pt.outputs
+            ins = []
+            for vid, v in self.vdefs.items():
+                if not v.is_input:
+                    continue
+                if vid in states:
+                    val = x[states.index(vid)]
+                elif vid in self.controls:
+                    val = u[list(self.controls).index(vid)]
+                elif vid in GEOMETRY:
+                    val = geo.get(vid, getattr(ac.geometry, vid))
+                elif vid in MASS:
+                    val = mass.get(vid, getattr(ac.mass, vid))
+                elif vid in over:
+                    val = over[vid]
+                else:
+                    val = vals[vid]
+                ins.append(self.signal(v, float(val)))
+            outs = []
+            tol = chk.tolerance
+            for n, want in chk.expected.items():
+                vid = out_ids.get(n)
+                if vid is None:
+                    self.warnings.append(f"check '{chk.name}': output '{n}' is not part of the exported DAVEfunc"
+                                         " (equations-of-motion results are not); left out of the staticShot")
+                    continue
+                t = tol.get(n, 1e-6) if isinstance(tol, dict) else tol
+                outs.append(self.signal(self.vdefs[vid], want, t))
+            if not outs:
+                self.warnings.append(f"check '{chk.name}' has no exportable outputs; left out")
+                continue
+            shot = el("staticShot", name=chk.name, refID=self.ref_xml.get(chk.source, chk.source))
+            shot.children.append(el("checkInputs", *ins))
+            shot.children.append(el("checkOutputs", *outs))
+            shots.append(shot)
+        return el("checkData", *shots) if shots else None
+
+    def output_ids(self) -> dict[str, str]:
+        out = {}
+        for vid, v in self.vdefs.items():
+            mk = v.marker or {}
+            role = mk.get("role")
+            if role in ("coef", "output", "builtin") and not v.is_input:
+                out[mk["name"]] = vid
+            elif role == "variable" and "engine" not in mk:
+                out[mk["name"]] = vid
+            elif role == "variable":
+                out[f"{mk['engine']}.{mk['name']}"] = vid
+            elif role == "engine-command":
+                out[f"{mk['engine']}.command"] = vid
+        for e, _, _ in self.engines:
+            out.setdefault(f"thrust_{e.name}", self.builtin(f"thrust_{e.name}"))
+        return out
+
+    @staticmethod
+    def signal(v: VDef, value: float, tol: float | None = None) -> XNode:
+        s = el("signal", el("signalName", text=v.name), el("signalUnits", text=v.units or "nd"),
+               el("signalValue", text=repr(float(value))))
+        if tol is not None:
+            s.children.append(el("tol", text=repr(float(tol))))
+        return s
+
+    def document(self) -> XNode:
+        self.output_ids()  # defines what check outputs need (thrust_<e>)
+        names: set[str] = set()
+        for v in self.vdefs.values():  # signalName matching needs unique names: the first keeps its name
+            cand, k = (v.name if v.name not in names else v.varID), 2
+            while cand in names:
+                cand, k = f"{v.varID} ({k})", k + 1
+            v.name = cand
+            names.add(cand)
+        checks = self.checks()
+        root = el("DAVEfunc", xmlns=DAVEML_NS)
+        root.children.append(self.header())
+        for v in self.ordered():
+            root.children.append(self.vnode(v))
+        root.children += self.bpdefs + self.gtdefs + self.functions
+        if checks is not None:
+            root.children.append(checks)
+        return root
+
+
+def export_daveml(aircraft: str | Path, sets: dict | None = None) -> tuple[str, list[str]]:
+    """DAVE-ML 2.0 text of an aircraft (bundled name or YAML path) and the export warnings."""
+    built = build.load(aircraft, sets)
+    x = Exporter(built)
+    root = x.run()
+    text = '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n' + DOCTYPE + "\n" + M.write(root)
+    return text, x.warnings
+
+
+# -- DTD validation ------------------------------------------------------------------------------
+
+#: MathML-2 content elements the exporter writes, with their allowed attributes (the MathML DTD
+#: itself is an external file the DAVE-ML DTD pulls in by URL; it is not available offline)
+MATHML_ELEMENTS = {
+    "math": {"xmlns"}, "apply": set(), "ci": {"type"}, "cn": {"type", "base"}, "sep": set(),
+    "csymbol": {"definitionURL", "encoding"}, "piecewise": set(), "piece": set(), "otherwise": set(),
+    **{t: set() for t in ("plus", "minus", "times", "divide", "power", "root", "degree", "abs", "min", "max",
+                          "floor", "ceiling", "exp", "ln", "log", "logbase", "sin", "cos", "tan", "sec", "csc", "cot",
+                          "arcsin", "arccos", "arctan", "arcsec", "arccsc", "arccot", "sinh", "cosh", "tanh", "eq",
+                          "neq", "lt", "leq", "gt", "geq", "and", "or", "not", "xor", "quotient", "rem", "true",
+                          "false", "pi", "exponentiale", "notanumber", "infinity", "semantics")},
+}
+
+
+@dataclass
+class _ElementDecl:
+    name: str
+    model: str  # EMPTY | ANY | MIXED | regex
+    regex: re.Pattern | None = None
+    mixed: set[str] = field(default_factory=set)
+    attrs: dict[str, tuple[str, str, str | None]] = field(default_factory=dict)  # name -> (type, default, fixed)
+
+
+def _model_regex(model: str) -> re.Pattern:
+    out = []
+    for tok in re.findall(r"[A-Za-z_][\w.:-]*|[(),|?*+]", model):
+        if tok == ",":
+            continue
+        if tok == "|":
+            out.append("|")
+        elif tok in "()?*+":
+            out.append(tok if tok != "(" else "(?:")
+        else:
+            out.append(f"(?:{re.escape(tok)} )")
+    return re.compile("".join(out))
+
+
+def parse_dtd(text: str) -> dict[str, _ElementDecl]:
+    text = re.sub(r"<!--.*?-->", "", text, flags=re.S)
+    decls: dict[str, _ElementDecl] = {}
+    for name, model in re.findall(r"<!ELEMENT\s+(\S+)\s+(.*?)>", text, flags=re.S):
+        model = " ".join(model.split())
+        d = _ElementDecl(name, model)
+        if model in ("EMPTY", "ANY"):
+            pass
+        elif "#PCDATA" in model:
+            d.model = "MIXED"
+            d.mixed = set(re.findall(r"[A-Za-z_][\w.:-]*", model.replace("#PCDATA", "")))
+        else:
+            d.regex = _model_regex(model)
+        decls[name] = d
+    for name, body in re.findall(r"<!ATTLIST\s+(\S+)\s+(.*?)>", text, flags=re.S):
+        d = decls.setdefault(name, _ElementDecl(name, "ANY"))
+        for m in re.finditer(r"(\S+)\s+(\([^)]*\)|CDATA|ID|IDREF|IDREFS|NMTOKEN|NMTOKENS)\s+"
+                             r"(#REQUIRED|#IMPLIED|#FIXED\s+(?:'[^']*'|\"[^\"]*\")|'[^']*'|\"[^\"]*\")", body):
+            aname, typ, default = m.groups()
+            fixed = None
+            if default.startswith("#FIXED"):
+                fixed = default.split(None, 1)[1][1:-1]
+                default = "#FIXED"
+            d.attrs[aname] = (" ".join(typ.split()), default, fixed)
+    return decls
+
+
+def validate_dtd(xml_path: str | Path, dtd_path: str | Path) -> list[str]:
+    """Validate a DAVE-ML file against the DAVEfunc DTD (element content models, attributes,
+    ID/IDREF); MathML content is checked against :data:`MATHML_ELEMENTS`.  Returns problems as
+    'line N: message' strings (empty when valid)."""
+    decls = parse_dtd(Path(dtd_path).read_text(encoding="utf-8"))
+    raw = Path(xml_path).read_bytes()
+    root = _parse_raw(raw)
+    errs: list[str] = []
+    ids: dict[str, int] = {}
+    refs: list[tuple[str, int]] = []
+    if b"<!DOCTYPE DAVEfunc" not in raw[:2000]:
+        errs.append("line 1: no <!DOCTYPE DAVEfunc ...> declaration")
+
+    def walk(n, in_math: bool) -> None:
+        tag = n["tag"]
+        if tag == "math" or in_math:
+            allowed = MATHML_ELEMENTS.get(tag)
+            if allowed is None:
+                errs.append(f"line {n['line']}: MathML element <{tag}> is not one DAVE-ML calculations use")
+            else:
+                for a in n["attrs"]:
+                    if a not in allowed:
+                        errs.append(f"line {n['line']}: <{tag}> has undeclared attribute '{a}'")
+            for c in n["children"]:
+                walk(c, True)
+            return
+        d = decls.get(tag)
+        if d is None:
+            errs.append(f"line {n['line']}: element <{tag}> is not declared in the DTD")
+            return
+        for a, v in n["attrs"].items():
+            if a not in d.attrs:
+                errs.append(f"line {n['line']}: <{tag}> has undeclared attribute '{a}'")
+                continue
+            typ, default, fixed = d.attrs[a]
+            if fixed is not None and v != fixed:
+                errs.append(f"line {n['line']}: <{tag} {a}> must be '{fixed}'")
+            if typ.startswith("("):
+                options = [o.strip() for o in typ[1:-1].split("|")]
+                if v not in options:
+                    errs.append(f"line {n['line']}: <{tag} {a}=\"{v}\"> is not one of {', '.join(options)}")
+            elif typ == "ID":
+                if not re.fullmatch(r"[A-Za-z_:][\w.:-]*", v):
+                    errs.append(f"line {n['line']}: <{tag} {a}=\"{v}\"> is not an XML name")
+                if v in ids:
+                    errs.append(f"line {n['line']}: ID '{v}' is already used at line {ids[v]}")
+                ids[v] = n["line"]
+            elif typ == "IDREF":
+                refs.append((v, n["line"]))
+        for a, (typ, default, fixed) in d.attrs.items():
+            if default == "#REQUIRED" and a not in n["attrs"]:
+                errs.append(f"line {n['line']}: <{tag}> lacks required attribute '{a}'")
+        kids = [c["tag"] for c in n["children"]]
+        if d.model == "EMPTY":
+            if kids or n["text"].strip():
+                errs.append(f"line {n['line']}: <{tag}> must be empty")
+        elif d.model == "MIXED":
+            for k in kids:
+                if k not in d.mixed:
+                    errs.append(f"line {n['line']}: <{k}> is not allowed inside <{tag}>")
+        elif d.regex is not None:
+            if n["text"].strip():
+                errs.append(f"line {n['line']}: <{tag}> may not contain text")
+            if not d.regex.fullmatch("".join(k + " " for k in kids)):
+                errs.append(f"line {n['line']}: <{tag}> children ({', '.join(kids) or 'none'}) do not match the DTD"
+                            f" content model {d.model}")
+        for c in n["children"]:
+            walk(c, False)
+
+    walk(root, False)
+    for v, line in refs:
+        if v not in ids:
+            errs.append(f"line {line}: IDREF '{v}' names no ID in the file")
+    return errs
+
+
+def _parse_raw(data: bytes) -> dict:
+    """Element tree with qualified attribute names kept (xmlns, xlink:href), for validation."""
+    import xml.parsers.expat
+
+    p = xml.parsers.expat.ParserCreate()
+    stack: list[dict] = []
+    root: list[dict] = []
+
+    def start(name, attrs):
+        n = {"tag": name, "attrs": dict(attrs), "children": [], "text": "", "line": p.CurrentLineNumber}
+        (stack[-1]["children"] if stack else root).append(n)
+        stack.append(n)
+
+    def end(name):
+        stack.pop()
+
+    def chars(d):
+        if stack:
+            stack[-1]["text"] += d
+
+    p.StartElementHandler, p.EndElementHandler, p.CharacterDataHandler = start, end, chars
+    p.Parse(data, True)
+    return root[0]
