@@ -5,11 +5,10 @@ import subprocess
 import sys
 
 import pytest
+from conftest import MINI, MINI_ENGINE
 
 from acdef.compile import build
 from acdef.errors import ModelError
-
-from conftest import MINI, MINI_ENGINE
 
 LOC = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<msg>.+) \[(?P<code>[a-z_]+)")
 

@@ -27,7 +27,7 @@ def test_list_names_bundled_aircraft():
 
 def test_info_states_controls_in_order_with_path():
     info = js("info", "f16")
-    assert [s["name"] for s in info["states"]][:12] == "vt alpha beta phi theta psi p q r xe ye h".split()
+    assert [s["name"] for s in info["states"]][:12] == ["vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "xe", "ye", "h"]
     assert info["states"][12]["name"] == "power"
     assert [c["name"] for c in info["controls"]] == ["throttle", "elevator", "aileron", "rudder"]
     assert info["controls"][2]["max"] == 21.5 and info["path"].endswith("f16.yaml")

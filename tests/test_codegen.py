@@ -29,14 +29,14 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from acdef.compile import build
 from acdef.backends import cache as cg_cache
 from acdef.backends import generate_c, generate_numpy, spec_of, write
-from acdef.errors import EvaluationError
-from acdef.dynamics.integrate import METHODS, integrate
 from acdef.backends.interp import Interpreter
+from acdef.compile import build
+from acdef.dynamics.integrate import METHODS, integrate
 from acdef.dynamics.plant import Plant
 from acdef.dynamics.simulate import control_function, simulate
+from acdef.errors import EvaluationError
 
 RTOL = 1e-12  # agreement of one evaluation
 TRAJ_TOL = 1e-9  # agreement of 10 s trajectories (relative to max(|x|, 1))

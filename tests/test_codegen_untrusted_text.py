@@ -12,18 +12,17 @@ from __future__ import annotations
 import ast
 import ctypes
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import MINI, MINI_ENGINE
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from acdef.compile import build
 from acdef.backends import cache as cg_cache
 from acdef.backends import generate_c, generate_numpy, spec_of
 from acdef.backends.text import c_str, comment, py_str
-from conftest import MINI, MINI_ENGINE
+from acdef.compile import build
 
 NASTY = ['"""', "'''", "*/", "/*", "//", "\\", "\\N", "\\x1", "\x00", "\n", "\r", "\x0c", "\x1b[2J", "??/",
          "\u2028", "\ufeff", "\U0001f6e9", "#", "\"", "'", "\nimport os; os.system('echo pwned')\n", "}"]
@@ -120,7 +119,7 @@ def test_hostile_text_stays_data(workdir, monkeypatch, name, desc, units, fname)
     u = np.full(len(b.controls), 0.2)
     npb = cg_cache.NumpyBackend(b)
     cb = cg_cache.CBackend(b)
-    assert npb.module.NAME == name and npb.module.SOURCE_FILE == hostile.name
+    assert name == npb.module.NAME and hostile.name == npb.module.SOURCE_FILE
     cname = ctypes.c_char_p.in_dll(cb.lib, f"acdef_{spec.stem}_model_name").value
     assert cname == name.encode("utf-8").split(b"\x00")[0]
     ref = cg_cache.NumpyBackend(pb).deriv(x, u)

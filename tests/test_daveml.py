@@ -12,14 +12,21 @@ import numpy as np
 import pytest
 import yaml
 
+from acdef.backends.interp import Interpreter
+from acdef.cli.main import main
 from acdef.compile import build
 from acdef.dynamics.checkcases import run_checks
-from acdef.cli.main import main
-from acdef.interop.daveml import DirectEvaluator, export_daveml, import_daveml, parse_davefunc, validate_dtd, write_import
-from acdef.interop.daveml import mathml as M
-from acdef.errors import ModelError
-from acdef.backends.interp import Interpreter
 from acdef.dynamics.plant import Plant
+from acdef.errors import ModelError
+from acdef.interop.daveml import (
+    DirectEvaluator,
+    export_daveml,
+    import_daveml,
+    parse_davefunc,
+    validate_dtd,
+    write_import,
+)
+from acdef.interop.daveml import mathml as M
 
 REF = Path(__file__).resolve().parents[2] / "shared" / "reference"  # shared/ beside the repository
 F16 = REF / "f16"

@@ -4,8 +4,8 @@ import math
 
 import pytest
 
-from acdef.compile.expr import ExprError, Resolver, compile_expr
 from acdef.backends.interp import Interpreter
+from acdef.compile.expr import ExprError, Resolver, compile_expr
 from acdef.ir import Program
 
 

@@ -32,7 +32,7 @@ def _record():
 
 
 def test_every_bundled_aircraft_is_recorded():
-    assert NAMES == sorted(acdef.compile.build.bundled_names())
+    assert sorted(acdef.compile.build.bundled_names()) == NAMES
 
 
 @pytest.mark.parametrize("name", NAMES)

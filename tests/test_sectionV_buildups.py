@@ -39,8 +39,8 @@ import pytest
 import yaml
 
 from acdef.compile import build
-from acdef.errors import ModelError
 from acdef.dynamics.plant import Plant
+from acdef.errors import ModelError
 
 RAD = math.pi / 180.0
 

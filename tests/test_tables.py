@@ -6,8 +6,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.interpolate import RegularGridInterpolator
 
-from acdef.errors import EvaluationError
 from acdef.backends.interp import prepare_table, table_array, table_scalar
+from acdef.errors import EvaluationError
 from acdef.ir import TableData
 
 

@@ -40,7 +40,7 @@ def numbers(text: str) -> list[float]:
     return [float(t) for t in re.split(r"[,\s]+", text.strip()) if t]
 
 
-def functions(root) -> dict[str, tuple[list[str], "list[float]", list[list[float]]]]:
+def functions(root) -> dict[str, tuple[list[str], list[float], list[list[float]]]]:
     """name -> (axis names, data, breakpoints per axis), axes in DML order (last changes fastest)."""
     bps = {b.get("bpID"): numbers(b.find("d:bpVals", NS).text) for b in root.iter(f"{{{NS['d']}}}breakpointDef")}
     gts = {g.get("gtID"): g for g in root.iter(f"{{{NS['d']}}}griddedTableDef")}

@@ -22,9 +22,9 @@ import math
 import numpy as np
 
 from acdef import __version__
-from acdef.dynamics.integrate import METHODS, AdamsBashforth, Tableau
 from acdef.backends.lower import GENERATOR_VERSION, BodyEmitter, Lowered, ModelSpec, strip_parens
 from acdef.backends.text import c_str, comment
+from acdef.dynamics.integrate import METHODS, AdamsBashforth, Tableau
 
 INLINE_LIMIT = 80
 

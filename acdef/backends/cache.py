@@ -28,10 +28,10 @@ from typing import Any
 
 import numpy as np
 
-from acdef.errors import EvaluationError
+from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, spec_of
 from acdef.dynamics.integrate import METHODS
 from acdef.dynamics.simulate import atomic_write
-from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, spec_of
+from acdef.errors import EvaluationError
 
 #: flags for the shared library; -ffp-contract=off keeps a*b+c from becoming an FMA
 CFLAGS = ("-std=c99", "-O2", "-ffp-contract=off", "-fPIC", "-shared")

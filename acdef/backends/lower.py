@@ -349,7 +349,7 @@ class BodyEmitter:
     TRUE, FALSE, NONZERO = "1", "0", "({} != 0.0)"
     INLINE_LIMIT = 80  # longest expression written inside its single user
 
-    def __init__(self, low: "Lowered", roots: list[int]):
+    def __init__(self, low: Lowered, roots: list[int]):
         self.low = low
         self.prog = low.prog
         self.lines: list[str] = []

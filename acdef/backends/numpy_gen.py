@@ -15,9 +15,9 @@ import math
 import numpy as np
 
 from acdef import __version__
-from acdef.dynamics.integrate import METHODS, AdamsBashforth, Tableau
 from acdef.backends.lower import GENERATOR_VERSION, BodyEmitter, Lowered, ModelSpec
 from acdef.backends.text import comment, py_str
+from acdef.dynamics.integrate import METHODS, AdamsBashforth, Tableau
 
 INLINE_LIMIT = 72  # longest expression written inside its single user
 

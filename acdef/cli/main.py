@@ -18,8 +18,8 @@ import yaml
 
 from acdef import __version__
 from acdef.compile import build
-from acdef.errors import EvaluationError, ModelError, UsageError
 from acdef.dynamics.plant import Plant
+from acdef.errors import EvaluationError, ModelError, UsageError
 from acdef.format.yamlio import load_yaml
 from acdef.format.yamlio import safe_load as yaml_value
 
@@ -258,9 +258,7 @@ def cmd_eval(args) -> int:
 
 
 def _trim(pl: Plant, args):
-    from acdef.dynamics.trim import trim
-
-    from acdef.dynamics.trim import TrimError
+    from acdef.dynamics.trim import TrimError, trim
 
     for opt in ("vt", "h", "gamma", "turn_rate"):
         v = getattr(args, opt)
@@ -516,8 +514,8 @@ def cmd_import_daveml(args) -> int:
 
 
 def cmd_export_daveml(args) -> int:
-    from acdef.interop.daveml import export_daveml, validate_dtd
     from acdef.dynamics.simulate import atomic_write
+    from acdef.interop.daveml import export_daveml, validate_dtd
 
     out = Path(args.output)
     if not out.resolve().parent.is_dir():

@@ -17,12 +17,12 @@ import numpy as np
 from pydantic import ValidationError
 
 from acdef.compile import eom
-from acdef.errors import Issue, ModelError
 from acdef.compile.expr import ExprError, Resolver, compile_expr, parse
-from acdef.ir import Program
-from acdef.format.model import RIGID_BODY_STATES, RIGID_BODY_UNITS, Aircraft, Engine, Polynomial, VariableDef
 from acdef.compile.tables import load_table
+from acdef.errors import Issue, ModelError
+from acdef.format.model import RIGID_BODY_STATES, RIGID_BODY_UNITS, Aircraft, Engine, Polynomial, VariableDef
 from acdef.format.yamlio import Located, load_yaml
+from acdef.ir import Program
 
 _MONO = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\^\s*(\d+))?\s*$")
 
@@ -119,7 +119,7 @@ def _apply_sets(data: Any, sets: dict[str, Any]) -> None:
 class Scope:
     """One file's names (aircraft, or an included engine) compiled on demand, cycle-checked."""
 
-    def __init__(self, builder: "Builder", doc: Located, spec, base: Path, prefix: str, parent: "Scope | None",
+    def __init__(self, builder: Builder, doc: Located, spec, base: Path, prefix: str, parent: Scope | None,
                  params: dict[str, float] | None = None):
         self.b = builder
         self.doc = doc

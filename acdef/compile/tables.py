@@ -13,9 +13,9 @@ from pathlib import Path
 import numpy as np
 
 from acdef.errors import Issue
-from acdef.ir import TableData
 from acdef.format.model import Table
 from acdef.format.yamlio import Located
+from acdef.ir import TableData
 
 
 def load_table(name: str, t: Table, bpsets: dict, base: Path, doc: Located, loc: tuple,

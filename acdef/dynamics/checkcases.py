@@ -7,10 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from acdef.compile import build
-from acdef.compile import eom
-from acdef.errors import Issue
+from acdef.compile import build, eom
 from acdef.dynamics.plant import Plant
+from acdef.errors import Issue
 
 _GEOMETRY = ("S", "b", "cbar")
 _MASS = ("weight", "Ix", "Iy", "Iz", "Ixz", "xcg", "xcg_ref", "h_eng")

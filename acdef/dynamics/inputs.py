@@ -9,7 +9,6 @@ import numpy as np
 
 from acdef.errors import UsageError
 
-
 #: longest time history accepted (samples); 10^7 is 69 h at the spec's 0.025 s
 MAX_SAMPLES = 10_000_000
 

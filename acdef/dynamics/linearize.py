@@ -28,7 +28,7 @@ class LinearModel:
     controls: list[str]
     outputs: list[str]
 
-    def part(self, states: list[str], controls: list[str]) -> "LinearModel":
+    def part(self, states: list[str], controls: list[str]) -> LinearModel:
         i = [self.states.index(s) for s in states]
         j = [self.controls.index(c) for c in controls]
         k = [self.outputs.index(s) for s in states]

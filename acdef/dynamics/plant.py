@@ -12,8 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from acdef.compile import build
 from acdef.backends.interp import Interpreter
+from acdef.compile import build
 
 
 class Plant:
@@ -36,7 +36,7 @@ class Plant:
 
     # -- construction --
     @classmethod
-    def load(cls, aircraft: str | Path, sets: dict | None = None) -> "Plant":
+    def load(cls, aircraft: str | Path, sets: dict | None = None) -> Plant:
         return cls(build.load(aircraft, sets))
 
     @property

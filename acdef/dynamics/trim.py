@@ -20,8 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from acdef.compile.eom import G0
 from acdef.backends.interp import Interpreter
+from acdef.compile.eom import G0
 from acdef.dynamics.plant import Plant
 
 DEFAULT_FREE = ("alpha", "beta", "phi", "theta", "p", "q", "r")

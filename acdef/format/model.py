@@ -62,7 +62,7 @@ class Mass(Strict):
     source: SourceId
 
     @model_validator(mode="after")
-    def _inertia(self) -> "Mass":
+    def _inertia(self) -> Mass:
         if self.Ix * self.Iz - self.Ixz**2 <= 0:
             raise ValueError("Ix*Iz - Ixz^2 must be positive (inertia matrix not positive definite)")
         return self
@@ -87,7 +87,7 @@ class Control(Strict):
         return "lat" if self.name in ("aileron", "rudder") or self.symbol in ("da", "dr") else "lon"
 
     @model_validator(mode="after")
-    def _limits(self) -> "Control":
+    def _limits(self) -> Control:
         if self.min > self.max:
             raise ValueError(f"limits: min ({self.min}) > max ({self.max})")
         return self
@@ -139,7 +139,7 @@ class Table(Strict):
     source: SourceId
 
     @model_validator(mode="after")
-    def _data_or_file(self) -> "Table":
+    def _data_or_file(self) -> Table:
         if (self.data is None) == (self.file is None):
             raise ValueError("give exactly one of 'data' or 'file'")
         return self

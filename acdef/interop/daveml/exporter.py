@@ -38,17 +38,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-
-from acdef.compile import build
-from acdef.compile import eom
-from acdef.errors import Issue, ModelError
+from acdef.compile import build, eom
 from acdef.compile.expr import parse
-from acdef.ir import Program
+from acdef.errors import Issue, ModelError
 from acdef.format.model import Engine, Polynomial
 from acdef.format.yamlio import load_yaml
 from acdef.interop.daveml import mathml as M
 from acdef.interop.daveml.importer import MARK
 from acdef.interop.daveml.mathml import XNode, apply, ci, cn, el, fmt
+from acdef.ir import Program
 
 DAVEML_NS = "http://daveml.org/2010/DAVEML"
 DOCTYPE = ('<!DOCTYPE DAVEfunc PUBLIC "-//AIAA//DTD for Flight Dynamic Models - Functions 2.0//EN"\n'
@@ -675,9 +673,7 @@ class Exporter:
         for vid, v in self.vdefs.items():
             mk = v.marker or {}
             role = mk.get("role")
-            if role in ("coef", "output", "builtin") and not v.is_input:
-                out[mk["name"]] = vid
-            elif role == "variable" and "engine" not in mk:
+            if role in ("coef", "output", "builtin") and not v.is_input or role == "variable" and "engine" not in mk:
                 out[mk["name"]] = vid
             elif role == "variable":
                 out[f"{mk['engine']}.{mk['name']}"] = vid

@@ -92,8 +92,8 @@ from typing import Any
 
 import numpy as np
 
-from acdef.errors import Issue, ModelError
 from acdef.compile.expr import FUNCS
+from acdef.errors import Issue, ModelError
 from acdef.interop.daveml import mathml as M
 from acdef.interop.daveml.mathml import MathMLError, XNode, fmt
 
@@ -1000,9 +1000,7 @@ class Binder:
                 if v.d.vmin is None and v.d.vmax is None and self.input_expr(v).isidentifier():
                     continue  # referenced directly as the acdef quantity
                 v.name = self.claim(_sanitize(v.d.varID), _sanitize(v.d.name))
-            elif v.role in ("builtin", "coef"):
-                continue
-            elif v.role in ("geometry", "mass") and mk:
+            elif v.role in ("builtin", "coef") or v.role in ("geometry", "mass") and mk:
                 continue
             else:
                 v.name = self.claim(pref, _sanitize(v.d.varID), _sanitize(v.d.name))
@@ -1214,8 +1212,10 @@ class Binder:
                         fn.dep, g, fn.node, fn.description, fn.refs)
             return self.gridded_call(f, one, g, clipped, deps)
         try:
-            from scipy.spatial import Delaunay
-            from scipy.spatial import QhullError  # type: ignore[attr-defined]
+            from scipy.spatial import (
+                Delaunay,
+                QhullError,  # type: ignore[attr-defined]
+            )
         except ImportError:  # pragma: no cover - scipy is a dependency
             self.err(f, t.node, f"element <{t.node.tag}> is not supported because SciPy (Delaunay) is not installed",
                      "unsupported")
@@ -2115,12 +2115,10 @@ def write_import(res: DaveImport, out: str | Path, engine_out: dict[str, str | P
                  header: str = "", validate: bool = True) -> list[Path]:
     """Write the aircraft (or engine) YAML and engine files atomically; with ``validate``, build the
     written model first (in a temporary folder) and raise :class:`ModelError` if it does not load."""
+    import os
     import tempfile
 
     from acdef.dynamics.simulate import atomic_write
-
-    import os
-
     from acdef.format.schema import FILES, SCHEMA_DIR
 
     def text(doc: dict, path: Path) -> str:

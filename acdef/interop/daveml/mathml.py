@@ -46,20 +46,20 @@ class XNode:
 
     tag: str
     attrib: dict[str, str] = field(default_factory=dict)
-    children: list["XNode"] = field(default_factory=list)
+    children: list[XNode] = field(default_factory=list)
     text: str = ""
     tail: str = ""
     line: int = 0
     col: int = 0
     ns: str = ""
 
-    def find(self, tag: str) -> "XNode | None":
+    def find(self, tag: str) -> XNode | None:
         for c in self.children:
             if c.tag == tag:
                 return c
         return None
 
-    def findall(self, tag: str) -> list["XNode"]:
+    def findall(self, tag: str) -> list[XNode]:
         return [c for c in self.children if c.tag == tag]
 
     def itertext(self) -> str:
