@@ -29,7 +29,7 @@ def generate_c(model: Any) -> tuple[str, str]:
 
 def write(model: Any, target: str, outdir: str | Path) -> list[Path]:
     """Write the generated files for ``target`` ("numpy" or "c") into ``outdir``; returns the paths."""
-    from acdef.dynamics.simulate import atomic_write
+    from acdef.io.atomic import atomic_write
 
     spec = spec_of(model)
     outdir = Path(outdir)

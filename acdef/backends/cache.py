@@ -30,8 +30,8 @@ import numpy as np
 
 from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, spec_of
 from acdef.dynamics.integrate import METHODS
-from acdef.dynamics.simulate import atomic_write
 from acdef.errors import EvaluationError
+from acdef.io.atomic import atomic_write
 
 #: flags for the shared library; -ffp-contract=off keeps a*b+c from becoming an FMA
 CFLAGS = ("-std=c99", "-O2", "-ffp-contract=off", "-fPIC", "-shared")

@@ -344,7 +344,8 @@ def cmd_linearize(args) -> int:
 
 def cmd_sim(args) -> int:
     from acdef.dynamics import inputs
-    from acdef.dynamics.simulate import atomic_write, plot_bytes, plot_formats, simulate, write_csv
+    from acdef.dynamics.simulate import plot_bytes, plot_formats, simulate, write_csv
+    from acdef.io.atomic import atomic_write
 
     pl = _load(args)
     for opt in ("out", "plot"):
@@ -514,8 +515,8 @@ def cmd_import_daveml(args) -> int:
 
 
 def cmd_export_daveml(args) -> int:
-    from acdef.dynamics.simulate import atomic_write
     from acdef.interop.daveml import export_daveml, validate_dtd
+    from acdef.io.atomic import atomic_write
 
     out = Path(args.output)
     if not out.resolve().parent.is_dir():

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import csv
 import io
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -13,6 +11,7 @@ import numpy as np
 
 from acdef.dynamics.integrate import integrate
 from acdef.dynamics.plant import Plant
+from acdef.io.atomic import atomic_write
 
 DERIVED_COLUMNS = ("mach", "qbar", "nz", "ax", "ay", "az", "gamma", "alpha_deg", "beta_deg", "thrust")
 
@@ -60,36 +59,6 @@ def simulate(plant: Plant, x0: np.ndarray, t: np.ndarray, U: np.ndarray, method:
     vals = plant.evaluate(X, U)
     outs = {k: np.broadcast_to(np.asarray(vals[k], dtype=float), t.shape).copy() for k in DERIVED_COLUMNS}
     return Trajectory(t, X, U, outs, plant.state_names, plant.control_names)
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-_UMASK = _umask()
-
-
-def atomic_write(path: str | Path, data: bytes) -> None:
-    """Write to a temporary file beside ``path`` and rename, so no partial file is left.
-
-    The file gets the usual permissions (0666 less the umask), not mkstemp's 0600.
-    """
-    path = Path(path)
-    try:
-        fd, tmp = tempfile.mkstemp(dir=path.parent or ".", prefix=f".{path.name}.", suffix=".tmp")
-    except OSError as exc:
-        raise OSError(exc.errno, exc.strerror, str(path)) from None
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.chmod(tmp, 0o666 & ~_UMASK)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def write_csv(traj: Trajectory, path: str | Path) -> None:

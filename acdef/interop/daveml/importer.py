@@ -2118,8 +2118,8 @@ def write_import(res: DaveImport, out: str | Path, engine_out: dict[str, str | P
     import os
     import tempfile
 
-    from acdef.dynamics.simulate import atomic_write
     from acdef.format.schema import FILES, SCHEMA_DIR
+    from acdef.io.atomic import atomic_write
 
     def text(doc: dict, path: Path) -> str:
         rel = os.path.relpath(SCHEMA_DIR / FILES[doc["kind"]], path.resolve().parent)
