@@ -1,0 +1,113 @@
+"""Reading files that a model names: confined, bounded, and never shown.
+
+A model file is untrusted input (see ``docs/security.md``).  Every file it names -- a table
+CSV, an engine file -- and every file a user passes on the command line (an aircraft, a
+``sim --input`` CSV) is read through :func:`read_bytes`, which
+
+* refuses anything that is not a regular file (a FIFO would hang, ``/dev/zero`` would fill
+  memory, a directory is a mistake) *before* opening it;
+* with ``inside=``: resolves the path (symlinks, ``..``) and refuses it unless it stays in one
+  of the given folders (the folder of the file that names it, or the bundled data);
+* refuses files over a size limit, checked before reading;
+* reports every refusal as :class:`UnsafeFile` with a message that names the path and never
+  quotes the file's contents.
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+from collections.abc import Sequence
+from pathlib import Path
+
+from acdef.io.limits import MAX_FILE_BYTES
+
+
+class UnsafeFile(ValueError):
+    """A file that must not (or cannot) be read; the message is safe to show."""
+
+
+def display(text: str) -> str:
+    """``text`` with control characters (terminal escapes, newlines, NUL) escaped for printing."""
+    return "".join(ch if ch.isprintable() or ch == " " else ascii(ch)[1:-1] for ch in str(text))
+
+
+def _inside(path: Path, roots: Sequence[Path]) -> bool:
+    for root in roots:
+        try:
+            path.relative_to(root)
+            return True
+        except ValueError:
+            continue
+    return False
+
+
+def resolve(path: str | Path, inside: Sequence[str | Path] | None = None) -> Path:
+    """The resolved path, checked against ``inside`` (a list of folders) when given."""
+    text = os.fspath(path)
+    if "\x00" in text:
+        raise UnsafeFile(f"{display(text)}: the path contains a NUL byte")
+    if text == "":
+        raise UnsafeFile("empty path")
+    p = Path(text)
+    try:
+        real = p.resolve(strict=False)
+    except (OSError, RuntimeError) as exc:  # a symlink loop
+        raise UnsafeFile(f"{display(text)}: cannot resolve the path ({exc.__class__.__name__})") from None
+    if inside is not None:
+        roots = [Path(r).resolve() for r in inside]
+        if not _inside(real, roots):
+            where = " or ".join(display(str(r)) for r in roots)
+            raise UnsafeFile(f"{display(text)}: the path leaves the model's folder ({where}); "
+                             "files a model names must lie inside it")
+    return real
+
+
+def read_bytes(path: str | Path, inside: Sequence[str | Path] | None = None,
+               max_bytes: int = MAX_FILE_BYTES) -> bytes:
+    """The contents of a regular file of at most ``max_bytes`` (see the module docstring)."""
+    real = resolve(path, inside)
+    shown = display(os.fspath(path))
+    try:
+        st = os.stat(real)
+    except FileNotFoundError:
+        raise UnsafeFile(f"{shown}: no such file") from None
+    except OSError as exc:
+        raise UnsafeFile(f"{shown}: cannot read file: {exc.strerror}") from None
+    if stat.S_ISDIR(st.st_mode):
+        raise UnsafeFile(f"{shown}: is a directory, not a file")
+    if not stat.S_ISREG(st.st_mode):
+        raise UnsafeFile(f"{shown}: not a regular file (a device, FIFO or socket is never read)")
+    if st.st_size > max_bytes:
+        raise UnsafeFile(f"{shown}: {st.st_size:,} bytes is over the limit of {max_bytes:,} bytes")
+    try:
+        fd = os.open(real, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0))
+    except OSError as exc:
+        raise UnsafeFile(f"{shown}: cannot read file: {exc.strerror}") from None
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):  # swapped between stat and open
+            raise UnsafeFile(f"{shown}: not a regular file")
+        chunks, total = [], 0
+        while True:
+            chunk = os.read(fd, 1 << 20)
+            if not chunk:
+                break
+            total += len(chunk)
+            if total > max_bytes:
+                raise UnsafeFile(f"{shown}: over the limit of {max_bytes:,} bytes")
+            chunks.append(chunk)
+    except OSError as exc:
+        raise UnsafeFile(f"{shown}: cannot read file: {exc.strerror}") from None
+    finally:
+        os.close(fd)
+    return b"".join(chunks)
+
+
+def read_text(path: str | Path, inside: Sequence[str | Path] | None = None,
+              max_bytes: int = MAX_FILE_BYTES, encoding: str = "utf-8") -> str:
+    """:func:`read_bytes` decoded; a decoding error is an :class:`UnsafeFile` naming the byte offset."""
+    data = read_bytes(path, inside, max_bytes)
+    try:
+        return data.decode(encoding)
+    except UnicodeDecodeError as exc:
+        raise UnsafeFile(f"{display(os.fspath(path))}: not a UTF-8 text file (byte {exc.start})") from None
