@@ -27,6 +27,7 @@ from acdef.interop.daveml import (
     write_import,
 )
 from acdef.interop.daveml import mathml as M
+from acdef.interop.daveml.xmlread import parse_xml_bytes
 
 REF = Path(__file__).resolve().parents[2] / "shared" / "reference"  # shared/ beside the repository
 F16 = REF / "f16"
@@ -200,12 +201,12 @@ def _close(a: float, b: float, rel: float = 1e-12) -> bool:
 # -- MathML --------------------------------------------------------------------------------------
 
 def test_mathml_to_expr_keeps_the_tree_shape():
-    x = M.parse_xml_bytes(b"<math>" + ap("plus", ci("a"), ap("plus", ci("b"), ci("c"))).encode() + b"</math>")
+    x = parse_xml_bytes(b"<math>" + ap("plus", ci("a"), ap("plus", ci("b"), ci("c"))).encode() + b"</math>")
     w = M.ExprWriter(lambda v, n: v)
     assert w.math(x) == "a + (b + c)"
-    x = M.parse_xml_bytes(("<math>" + ap("minus", ci("a"), ap("minus", ci("b"), ci("c"))) + "</math>").encode())
+    x = parse_xml_bytes(("<math>" + ap("minus", ci("a"), ap("minus", ci("b"), ci("c"))) + "</math>").encode())
     assert w.math(x) == "a - (b - c)"
-    x = M.parse_xml_bytes(("<math>" + ap("power", ap("minus", ci("a")), cn(2)) + "</math>").encode())
+    x = parse_xml_bytes(("<math>" + ap("power", ap("minus", ci("a")), cn(2)) + "</math>").encode())
     assert w.math(x) == "(-a) ** 2.0"
 
 
@@ -595,7 +596,7 @@ def _lxml_valid(path: Path) -> bool:
 
     from lxml import etree
 
-    from acdef.interop.daveml.exporter import MATHML_ELEMENTS
+    from acdef.interop.daveml.dtd import MATHML_ELEMENTS
 
     stub = []
     for tag, attrs in MATHML_ELEMENTS.items():

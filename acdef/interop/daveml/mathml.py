@@ -1,9 +1,8 @@
-"""MathML-2 content markup for DAVE-ML: a located XML tree, translation to and from the
-acdef expression language, and direct numerical evaluation.
+"""MathML-2 content markup for DAVE-ML: translation to and from the acdef expression language,
+and direct numerical evaluation.
 
-* :func:`parse_xml` reads an XML file with :mod:`xml.parsers.expat` into :class:`XNode`
-  trees that remember their line and column (so every problem is reported as
-  ``file:line:col``); namespaces are dropped (DAVE-ML and MathML element names do not clash).
+* MathML arrives as :class:`~acdef.interop.daveml.xmlread.XNode` trees read by
+  :func:`acdef.interop.daveml.xmlread.parse_xml` (located, namespaces dropped).
 * :func:`to_expr` turns a MathML expression into acdef expression text, with the fewest
   parentheses that keep the tree's exact shape (``a + (b + c)`` stays so: float addition is not
   associative, and import/export must evaluate identically).
@@ -27,105 +26,13 @@ from __future__ import annotations
 
 import ast
 import math
-import xml.parsers.expat
 from collections.abc import Callable
-from dataclasses import dataclass, field
-from pathlib import Path
+
+from acdef.interop.daveml.xmlread import XNode as XNode  # re-exported: MathML trees are XNodes
 
 MATHML_NS = "http://www.w3.org/1998/Math/MathML"
 ATAN2_URL = "http://daveml.org/function_spaces.html#atan2"
 DEG = 180.0 / math.pi
-
-
-# -- a small located XML tree --------------------------------------------------------------
-
-@dataclass(eq=False)
-class XNode:
-    """An XML element: local ``tag``, ``attrib``, ``children``, ``text`` before the first child,
-    ``tail`` after the element, 1-based ``line``/``col`` of its start tag."""
-
-    tag: str
-    attrib: dict[str, str] = field(default_factory=dict)
-    children: list[XNode] = field(default_factory=list)
-    text: str = ""
-    tail: str = ""
-    line: int = 0
-    col: int = 0
-    ns: str = ""
-
-    def find(self, tag: str) -> XNode | None:
-        for c in self.children:
-            if c.tag == tag:
-                return c
-        return None
-
-    def findall(self, tag: str) -> list[XNode]:
-        return [c for c in self.children if c.tag == tag]
-
-    def itertext(self) -> str:
-        """All character data inside, comments excluded (as ElementTree's itertext)."""
-        out = [self.text]
-        for c in self.children:
-            out.append(c.itertext())
-            out.append(c.tail)
-        return "".join(out)
-
-    def iter(self):
-        yield self
-        for c in self.children:
-            yield from c.iter()
-
-
-class XMLSyntaxError(Exception):
-    def __init__(self, message: str, line: int, col: int):
-        super().__init__(message)
-        self.line, self.col = line, col
-
-
-def parse_xml_bytes(data: bytes) -> XNode:
-    """Parse XML into an :class:`XNode` tree (external DTDs are not fetched)."""
-    p = xml.parsers.expat.ParserCreate(namespace_separator="}")
-    stack: list[XNode] = []
-    root: list[XNode] = []
-
-    def start(name, attrs):
-        ns, _, local = name.rpartition("}")
-        clean = {}
-        for k, v in attrs.items():
-            clean[k.rpartition("}")[2] if "}" in k else k] = v
-        n = XNode(local, clean, line=p.CurrentLineNumber, col=p.CurrentColumnNumber + 1, ns=ns)
-        if stack:
-            stack[-1].children.append(n)
-        else:
-            root.append(n)
-        stack.append(n)
-
-    def end(name):
-        stack.pop()
-
-    def chars(data):
-        if not stack:
-            return
-        cur = stack[-1]
-        if cur.children:
-            cur.children[-1].tail += data
-        else:
-            cur.text += data
-
-    p.StartElementHandler = start
-    p.EndElementHandler = end
-    p.CharacterDataHandler = chars
-    p.buffer_text = True
-    try:
-        p.Parse(data, True)
-    except xml.parsers.expat.ExpatError as exc:
-        raise XMLSyntaxError(f"XML syntax error: {xml.parsers.expat.ErrorString(exc.code)}", exc.lineno,
-                             exc.offset + 1) from None
-    return root[0]
-
-
-def parse_xml(path: str | Path) -> XNode:
-    return parse_xml_bytes(Path(path).read_bytes())
 
 
 # -- errors ----------------------------------------------------------------------------------
@@ -195,6 +102,8 @@ P_OR, P_AND, P_NOT, P_CMP, P_ADD, P_MUL, P_UNARY, P_POW, P_ATOM = range(1, 10)
 _CMP = {"eq": "==", "neq": "!=", "lt": "<", "leq": "<=", "gt": ">", "geq": ">="}
 _FUNC1 = {"abs": "abs", "floor": "floor", "ceiling": "ceil", "exp": "exp", "ln": "log", "sin": "sin",
           "cos": "cos", "tan": "tan", "arcsin": "asin", "arccos": "acos", "arctan": "atan"}
+#: root/log: (qualifier, its default value as printed, the acdef function of the default)
+_ROOT_LOG = {"root": ("degree", ("2", "2.0"), "sqrt"), "log": ("logbase", ("10", "10.0"), "log10")}
 _CONSTS = {"pi": math.pi, "exponentiale": math.e, "true": 1.0, "false": 0.0, "notanumber": math.nan,
            "infinity": math.inf}
 _NOT_SCALAR = {
@@ -300,7 +209,7 @@ class ExprWriter:
         if tag in ("bvar", "lowlimit", "uplimit", "condition", "domainofapplication"):
             raise unsupported(op, "qualifiers other than <degree> and <logbase> have no acdef meaning")
 
-        def need(k: int | str):
+        def need(k: int | str) -> None:
             ok = len(args) == k if isinstance(k, int) else len(args) >= int(k[2:])
             if not ok:
                 raise MathMLError(f"<{tag}> takes {k} argument(s), got {len(args)}", op)
@@ -327,22 +236,15 @@ class ExprWriter:
         if tag == "power":
             need(2)
             return f"{_paren(E[0], P_POW, strict=True)} ** {_paren(E[1], P_UNARY)}", P_POW
-        if tag == "root":
+        if tag in ("root", "log"):  # the default degree 2 / logbase 10 have their own functions
             need(1)
-            if "degree" in quals:
-                deg = self._qual(quals["degree"])
-                if deg[0] in ("2", "2.0"):
-                    return f"sqrt({E[0][0]})", P_ATOM
-                return f"{_paren(E[0], P_POW, strict=True)} ** (1.0 / {_paren(deg, P_MUL, strict=True)})", P_POW
-            return f"sqrt({E[0][0]})", P_ATOM
-        if tag == "log":
-            need(1)
-            if "logbase" in quals:
-                b = self._qual(quals["logbase"])
-                if b[0] in ("10", "10.0"):
-                    return f"log10({E[0][0]})", P_ATOM
-                return f"log({E[0][0]}) / log({b[0]})", P_MUL
-            return f"log10({E[0][0]})", P_ATOM
+            qual, plain, fun = _ROOT_LOG[tag]
+            qv = self._qual(quals[qual]) if qual in quals else None
+            if qv is None or qv[0] in plain:
+                return f"{fun}({E[0][0]})", P_ATOM
+            if tag == "root":
+                return f"{_paren(E[0], P_POW, strict=True)} ** (1.0 / {_paren(qv, P_MUL, strict=True)})", P_POW
+            return f"log({E[0][0]}) / log({qv[0]})", P_MUL
         if tag in _FUNC1:
             need(1)
             return f"{_FUNC1[tag]}({E[0][0]})", P_ATOM
@@ -478,8 +380,8 @@ def evaluate(n: XNode, env: Callable[[str], float]) -> float:
     args = [a for a in args if a.tag not in ("degree", "logbase")]
     t = op.tag
     if t in ("and", "or"):  # evaluate every argument (no short circuit needed for pure functions)
-        vals = [_b(evaluate(a, env)) for a in args]
-        return 1.0 if (all(vals) if t == "and" else any(vals)) else 0.0
+        truth = [_b(evaluate(a, env)) for a in args]
+        return 1.0 if (all(truth) if t == "and" else any(truth)) else 0.0
     v = [evaluate(a, env) for a in args]
     try:
         if t == "plus":
@@ -526,17 +428,21 @@ def evaluate(n: XNode, env: Callable[[str], float]) -> float:
             return v[0] - v[1] * math.trunc(v[0] / v[1])
         if t == "csymbol":
             return math.atan2(v[0], v[1])
-        f = {"abs": abs, "floor": math.floor, "ceiling": math.ceil, "exp": math.exp, "ln": math.log,
-             "sin": math.sin, "cos": math.cos, "tan": math.tan, "arcsin": math.asin, "arccos": math.acos,
-             "arctan": math.atan, "sec": lambda x: 1 / math.cos(x), "csc": lambda x: 1 / math.sin(x),
-             "cot": lambda x: 1 / math.tan(x), "arcsec": lambda x: math.acos(1 / x),
-             "arccsc": lambda x: math.asin(1 / x), "arccot": lambda x: math.atan(1 / x), "sinh": math.sinh,
-             "cosh": math.cosh, "tanh": math.tanh}.get(t)
+        f = _EVAL1.get(t)
         if f is None:
             raise unsupported(op, "it is not a MathML-2 operator this evaluator knows")
         return float(f(v[0]))
     except (ValueError, OverflowError, ZeroDivisionError):
         return math.nan
+
+
+#: one-argument MathML functions, evaluated with Python floats
+_EVAL1: dict[str, Callable[[float], float]] = {
+    "abs": abs, "floor": math.floor, "ceiling": math.ceil, "exp": math.exp, "ln": math.log, "sin": math.sin,
+    "cos": math.cos, "tan": math.tan, "arcsin": math.asin, "arccos": math.acos, "arctan": math.atan,
+    "sec": lambda x: 1 / math.cos(x), "csc": lambda x: 1 / math.sin(x), "cot": lambda x: 1 / math.tan(x),
+    "arcsec": lambda x: math.acos(1 / x), "arccsc": lambda x: math.asin(1 / x), "arccot": lambda x: math.atan(1 / x),
+    "sinh": math.sinh, "cosh": math.cosh, "tanh": math.tanh}
 
 
 def _sum(v: list[float]) -> float:
@@ -607,8 +513,11 @@ def from_ast(n: ast.expr, name: Callable[[str], XNode], call: Callable[[str, lis
     ``name(n)`` returns the MathML for a name; ``call(f, args, arg_asts)`` handles calls of
     tables and polynomials.  Built-in functions are translated here.
     """
-    rec = lambda m: from_ast(m, name, call)  # noqa: E731
-    if isinstance(n, ast.Constant):
+
+    def rec(m: ast.expr) -> XNode:
+        return from_ast(m, name, call)
+
+    if isinstance(n, ast.Constant) and isinstance(n.value, int | float):
         return cn(float(n.value))
     if isinstance(n, ast.Name):
         return name(n.id)
@@ -630,13 +539,14 @@ def from_ast(n: ast.expr, name: Callable[[str], XNode], call: Callable[[str, lis
         return acc
     if isinstance(n, ast.Compare):
         left = rec(n.left)
-        acc = None
+        chain: XNode | None = None
         for op, r in zip(n.ops, n.comparators):
             right = rec(r)
             c = apply(_AST_CMP[type(op)], left, right)
-            acc = c if acc is None else apply("and", acc, c)
+            chain = c if chain is None else apply("and", chain, c)
             left = right
-        return acc
+        assert chain is not None  # a Compare has at least one operator
+        return chain
     if isinstance(n, ast.IfExp):
         return el("apply", piecewise([(rec(n.body), rec(n.test))], rec(n.orelse)))
     if isinstance(n, ast.Call) and isinstance(n.func, ast.Name):
