@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import math
 import re
-import time
 from pathlib import Path
 
 import numpy as np
@@ -27,7 +26,7 @@ from acdef.interop.daveml import (
     write_import,
 )
 from acdef.interop.daveml import mathml as M
-from acdef.interop.daveml.xmlread import parse_xml_bytes
+from acdef.interop.daveml.xmlread import XMLSyntaxError, parse_xml_bytes
 
 REF = Path(__file__).resolve().parents[2] / "shared" / "reference"  # shared/ beside the repository
 F16 = REF / "f16"
@@ -187,6 +186,31 @@ def synthetic(tmp_path_factory):
     out = d / "synthetic.yaml"
     write_import(res, out)
     return p, out, res
+
+
+def _schema_target(path: Path) -> Path:
+    """The file the ``$schema`` line of a written YAML names, resolved against the file's folder."""
+    m = re.fullmatch(r"# yaml-language-server: \$schema=(\S+)", path.read_text().splitlines()[0])
+    assert m, path
+    return (path.parent / m.group(1)).resolve()
+
+
+def test_schema_line_points_at_the_schema_inside_the_package(synthetic, tmp_path):
+    # wheel-free: the path must land on acdef/data/schema (package data a wheel installs), not on the source tree
+    import tomllib
+
+    import acdef
+    from acdef.data import SCHEMA_DIR
+
+    out = tmp_path / "a" / "b" / "model.yaml"
+    out.parent.mkdir(parents=True)
+    write_import(import_daveml([synthetic[0]]), out, validate=False)
+    target = _schema_target(out)
+    assert target.is_file() and target == (SCHEMA_DIR / "aircraft-v1.schema.json").resolve()
+    assert target.is_relative_to(Path(acdef.__file__).resolve().parent)
+    assert json.loads(target.read_text())["$schema"]
+    data = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["package-data"]["acdef.data"]
+    assert "schema/*.json" in data
 
 
 def _interp(path: Path, outputs: list[str], overrides=("mach",)):
@@ -401,6 +425,8 @@ def test_f16_daveml_is_what_the_importer_writes_today(tmp_path):
     strip = lambda t: "\n".join(t.splitlines()[1:])  # noqa: E731  (first line: the schema path, relative)
     assert strip(out.read_text()) == strip((ROOT / "acdef/data/aircraft/f16-daveml.yaml").read_text())
     assert strip(eng.read_text()) == strip((ROOT / "acdef/data/aircraft/daveml/f16-daveml-engine.yaml").read_text())
+    assert _schema_target(out).is_file() and _schema_target(eng).is_file()
+    assert _schema_target(out).name == "aircraft-v1.schema.json" and _schema_target(eng).name == "engine-v1.schema.json"
 
 
 def test_f16_daveml_matches_f16_yaml_inside_the_data():
@@ -432,13 +458,11 @@ HL20_OUT = {"CL": "CL", "CD": "CD", "CM": "Cm", "CY": "CY", "CR": "Cl", "CN": "C
 def hl20(tmp_path_factory):
     if not HL20.is_file():
         pytest.skip("HL20_aero.dml absent")
-    t0 = time.perf_counter()
-    res = import_daveml([HL20])
-    seconds = time.perf_counter() - t0
+    res = import_daveml([HL20])  # its speed is measured by benchmarks/run.py (daveml_import_hl20_s)
     out = tmp_path_factory.mktemp("hl20") / "hl20-daveml.yaml"
     write_import(res, out)
     b, it = _interp(out, list(HL20_OUT.values()) + ["ALP"])
-    return res, seconds, b, it, DirectEvaluator(parse_davefunc(HL20))
+    return res, b, it, DirectEvaluator(parse_davefunc(HL20))
 
 
 def _hl20_eval(b, it, alpha, mach, ctrl=None, beta=2.0, vt=400.0, h=20.0, rates=(0.1, -0.05, 0.02)):
@@ -447,16 +471,15 @@ def _hl20_eval(b, it, alpha, mach, ctrl=None, beta=2.0, vt=400.0, h=20.0, rates=
     return dict(zip(it.output_names, it.run([float(v) for v in x + u + [mach]])))
 
 
-def test_hl20_imports_in_well_under_a_second_with_every_table(hl20):
-    res, seconds, b, _, _ = hl20
-    assert seconds < 3.0
+def test_hl20_imports_with_every_table(hl20):
+    res, b, _, _ = hl20
     assert res.stats["variables"] == 361 and res.stats["functions"] == 241
     assert len(b.program.tables) == res.stats["tables"] >= 169
     assert set(res.aircraft["coefficients"]) == {"CL", "CD", "CY", "Cl", "Cm", "Cn"}
 
 
 def test_hl20_matches_direct_evaluation_of_the_dml_at_random_inputs(hl20):
-    res, _, b, it, ev = hl20
+    res, b, it, ev = hl20
     dml_of = {c.symbol: ("DRUD" if c.symbol == "dr" else c.symbol) for c in b.controls}
     rng = np.random.default_rng(5)
     for _ in range(40):  # deliberately past every table edge: Mach 0..5, alpha -15..40, surfaces +-70
@@ -475,7 +498,7 @@ def test_hl20_matches_direct_evaluation_of_the_dml_at_random_inputs(hl20):
 
 
 def test_hl20_alpha_and_mach_limits_and_clamped_tables(hl20):
-    _, _, b, it, _ = hl20
+    _, b, it, _ = hl20
     at = lambda a, m, **k: _hl20_eval(b, it, a, m, **k)  # noqa: E731
     # alpha limited to [-2, ALP_MAX_LIM(M)]: 26 deg below M 1.009, 15 deg at M 1.1..1.6, 30 above 3
     assert at(35, 0.5)["ALP"] == 26 and at(-9, 0.5)["ALP"] == -2 and at(20, 1.3)["ALP"] == 15
@@ -556,31 +579,54 @@ def test_dtd_validator_catches_what_the_dtd_forbids(tmp_path):
     if not DTD.is_file():
         pytest.skip("DAVEfunc.dtd absent")
     text, _ = export_daveml("f4")
-    cases = {
-        "missing required attribute": text.replace('<variableDef name="trueAirspeed" varID="vt" units="ft_s">',
-                                                   '<variableDef name="trueAirspeed" varID="vt">', 1),
-        "undeclared element": text.replace("<isInput/>", "<isInput/><isBogus/>", 1),
-        "children order": text.replace("<isInput/>\n    <isState/>", "<isState/>\n    <isInput/>", 1),
-        "dangling IDREF": text.replace('<documentRef refID="', '<documentRef refID="nope', 1),
-        "duplicate ID": text.replace('varID="alpha"', 'varID="vt"', 1),
-        "enumeration": text.replace('extrapolate="both"', 'extrapolate="sometimes"', 1)
-        if 'extrapolate="both"' in text else text.replace("<isInput/>", "<isInput/><isBogus/>", 1),
+    assert 'extrapolate="both"' in text
+    cases = {  # what -> (the broken text, what the validator must say)
+        "missing required attribute": (text.replace('<variableDef name="trueAirspeed" varID="vt" units="ft_s">',
+                                                    '<variableDef name="trueAirspeed" varID="vt">', 1),
+                                       "<variableDef> lacks required attribute 'units'"),
+        "undeclared element": (text.replace("<isInput/>", "<isInput/><isBogus/>", 1),
+                               "element <isBogus> is not declared in the DTD"),
+        "children order": (text.replace("<isInput/>\n    <isState/>", "<isState/>\n    <isInput/>", 1),
+                           "<variableDef> children (description, isState, isInput, isStdAIAA) do not match"),
+        "dangling IDREF": (text.replace('<documentRef refID="', '<documentRef refID="nope', 1), "names no ID"),
+        "duplicate ID": (text.replace('varID="alpha"', 'varID="vt"', 1), "ID 'vt' is already used at line"),
+        "enumeration": (text.replace('extrapolate="both"', 'extrapolate="sometimes"', 1),
+                        'extrapolate="sometimes"> is not one of neither, min, max, both'),
+        "no doctype": (text.replace("<!DOCTYPE DAVEfunc", "<!DOCTYPE Other", 1), "no <!DOCTYPE DAVEfunc"),
+        "not well-formed": (text.replace("</fileHeader>", "", 1), "XML syntax error"),
     }
-    for what, bad in cases.items():
+    for what, (bad, says) in cases.items():
         assert bad != text, what
         p = tmp_path / "bad.dml"
         p.write_text(bad)
-        assert validate_dtd(p, DTD), what
-        if _have_lxml():  # cross-check with libxml2 when it is installed
+        errs = validate_dtd(p, DTD)
+        assert any(says in e for e in errs), (what, errs)
+        if _have_lxml() and what != "not well-formed":  # cross-check with libxml2 when it is installed
             assert not _lxml_valid(p), what
     p = tmp_path / "good.dml"
     p.write_text(text)
-    if not _have_lxml():
-        return
-    assert _lxml_valid(p)
+    assert validate_dtd(p, DTD) == []
     for ref in (F16 / "F16_aero.dml", F16 / "F16_prop.dml", F16 / "F16_inertia.dml", HL20):
         if ref.is_file():
-            assert validate_dtd(ref, DTD) == [] and _lxml_valid(ref), ref
+            assert validate_dtd(ref, DTD) == [], ref
+            assert not _have_lxml() or _lxml_valid(ref), ref
+    if _have_lxml():
+        assert _lxml_valid(p)
+
+
+def test_xml_reader_keeps_names_as_written_for_the_dtd_and_drops_namespaces_for_the_importer():
+    data = (b'<DAVEfunc xmlns="http://daveml.org/2010/DAVEML" xmlns:xlink="http://www.w3.org/1999/xlink">\n'
+            b'  <reference xlink:href="u" refID="r">a<b/>c</reference></DAVEfunc>')
+    raw, plain = parse_xml_bytes(data, namespaces=False), parse_xml_bytes(data)
+    assert raw.attrib == {"xmlns": "http://daveml.org/2010/DAVEML", "xmlns:xlink": "http://www.w3.org/1999/xlink"}
+    assert plain.attrib == {} and plain.ns == "http://daveml.org/2010/DAVEML" and plain.tag == raw.tag == "DAVEfunc"
+    assert raw.children[0].attrib == {"xlink:href": "u", "refID": "r"}
+    assert plain.children[0].attrib == {"href": "u", "refID": "r"}
+    ref = plain.children[0]
+    assert (ref.line, ref.col) == (2, 3) and ref.own_text() == "ac" and ref.itertext() == "ac"
+    with pytest.raises(XMLSyntaxError) as exc:
+        parse_xml_bytes(b"<a>\n<b></a>")
+    assert (exc.value.line, exc.value.col) == (2, 6)
 
 
 def _have_lxml() -> bool:
@@ -620,7 +666,7 @@ def test_cli_import_and_export(tmp_path, capsys):
     out = tmp_path / "hl.yaml"
     assert main(["import-daveml", str(HL20), "-o", str(out), "--json"]) == 0
     rep = json.loads(capsys.readouterr().out)
-    assert rep["files"] == [str(out)] and rep["stats"]["tables"] >= 169 and rep["import_seconds"] < 3
+    assert rep["files"] == [str(out)] and rep["stats"]["tables"] >= 169 and rep["import_seconds"] > 0
     assert yaml.safe_load(out.read_text())["coefficients"]["CL"]
     dml = tmp_path / "x.dml"
     assert main(["export-daveml", "f4", "-o", str(dml), "--dtd", str(DTD), "--json"]) == 0
@@ -638,6 +684,33 @@ def test_cli_import_and_export(tmp_path, capsys):
     assert not (tmp_path / "b.yaml").exists()
     assert main(["import-daveml", str(F16 / "F16_prop.dml"), "-o", str(tmp_path / "eng.yaml")]) == 0
     assert yaml.safe_load((tmp_path / "eng.yaml").read_text())["kind"] == "engine"
+
+
+def test_run_import_applies_the_overlay_and_sets_and_reports_what_is_left(synthetic, tmp_path):
+    from acdef.errors import UsageError
+    from acdef.interop.daveml import run_import
+
+    p = synthetic[0]
+    over = tmp_path / "over.yaml"
+    over.write_text("mass: {weight: 12345.0}\n")
+    out = tmp_path / "m.yaml"
+    run = run_import([p], out, overlay=over, sets={"geometry.S": 250.0})
+    doc = yaml.safe_load(out.read_text())
+    assert doc["mass"]["weight"] == 12345.0 and doc["geometry"]["S"] == 250.0
+    assert run.files == [out] and run.validated and run.summary()["files"] == [str(out)]
+    assert run.report().startswith(f"wrote {out}\n")
+    left = [k for k, _ in run.result.placeholders]
+    assert ("mass", "weight") not in left and ("mass", "Ix") in left  # the overlay replaced one placeholder
+    assert any(m.startswith("warning: ") and "placeholders" in m for m in run.messages())
+    assert "--overlay over.yaml" in out.read_text().splitlines()[1]
+    with pytest.raises(UsageError, match="no such key"):
+        run_import([p], tmp_path / "n.yaml", sets={"nothere.x": 1.0})
+    over.write_text("- a list\n")
+    with pytest.raises(ModelError, match="must be a YAML mapping"):
+        run_import([p], tmp_path / "n.yaml", overlay=over)
+    with pytest.raises(UsageError, match="--engine-out: directory"):
+        run_import([p], tmp_path / "n.yaml", engine_out=tmp_path / "nodir" / "e.yaml")
+    assert not (tmp_path / "n.yaml").exists()
 
 
 @needs_ref

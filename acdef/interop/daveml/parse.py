@@ -38,21 +38,23 @@ class DRef:
 
 @dataclass
 class DVar:
+    """One ``variableDef``, every field read from the file (limits and initial value None when absent)."""
+
     varID: str
     name: str
     units: str
     node: XNode
-    description: str = ""
-    initial: float | None = None
-    vmin: float | None = None
-    vmax: float | None = None
-    is_input: bool = False
-    is_output: bool = False
-    flags: list[str] = field(default_factory=list)
-    calc: XNode | None = None  # the <math> element
-    marker: dict[str, Any] = field(default_factory=dict)
-    refs: list[str] = field(default_factory=list)
-    extra: str = ""  # attributes kept as text (sign, symbol, ...)
+    description: str
+    marker: dict[str, Any]  # the acdef-binding line of the description, {} if none
+    initial: float | None
+    vmin: float | None
+    vmax: float | None
+    is_input: bool  # isInput, isControl or isDisturbance
+    is_output: bool
+    flags: list[str]  # isControl, isDisturbance, isState, isStateDeriv, isStdAIAA as given
+    extra: str  # attributes kept as text (sign, symbol, ...)
+    refs: list[str]  # documentRef ids of its provenance
+    calc: XNode | None  # the <math> element
 
 
 @dataclass
@@ -239,10 +241,8 @@ class DaveParser:
             if vals is None or not bid:
                 self.err(b, "<breakpointDef> needs a bpID and <bpVals>")
                 continue
-            try:
-                arr = np.asarray(_numbers(vals.itertext()), dtype=float)
-            except ValueError:
-                self.err(vals, f"breakpointDef '{bid}': <bpVals> holds something that is not a number")
+            arr = self.floats(vals, f"breakpointDef '{bid}': <bpVals>")
+            if arr is None:
                 continue
             self.check_bps(b, bid, arr)
             f.bps[bid] = (arr, b.attrib.get("units", ""), b)
@@ -267,6 +267,23 @@ class DaveParser:
                 if shot is not None:
                     f.shots.append(shot)
         return f
+
+    def floats(self, node: XNode, what: str) -> np.ndarray | None:
+        """The numbers of ``node``'s text; ``None`` (and an issue naming ``what``) if one is not a number."""
+        try:
+            return np.asarray(_numbers(node.itertext()), dtype=float)
+        except ValueError:
+            self.err(node, f"{what} holds something that is not a number")
+            return None
+
+    def fills(self, node: XNode, what: str, data: np.ndarray, axes: list[Axis], dims: bool) -> bool:
+        """Whether ``data`` has one value per grid point of ``axes`` (else an issue; ``dims``: name the shape)."""
+        want = int(np.prod([len(a) for _, a in axes]))
+        if data.size == want:
+            return True
+        shape = f" ({' x '.join(str(len(a)) for _, a in axes)})" if dims else ""
+        self.err(node, f"{what} has {data.size} values but its breakpoints{shape} need {want}")
+        return False
 
     def check_bps(self, node: XNode, what: str, arr: np.ndarray) -> None:
         if len(arr) < 1:
@@ -333,25 +350,25 @@ class DaveParser:
             return None
         d = v.find("description")
         desc, marker = split_marker(d.itertext() if d is not None else "")
-        dv = DVar(vid, _words(v.attrib.get("name", vid)), v.attrib.get("units", "").strip(), v,
-                  _words(desc), marker=marker)
-        dv.initial = self.num(v, "initialValue")
-        dv.vmin, dv.vmax = self.num(v, "minValue"), self.num(v, "maxValue")
-        dv.is_input = any(v.find(t) is not None for t in ("isInput", "isControl", "isDisturbance"))
-        dv.is_output = v.find("isOutput") is not None
-        dv.flags = [t for t in ("isControl", "isDisturbance", "isState", "isStateDeriv", "isStdAIAA")
-                    if v.find(t) is not None]
-        extra = [f"{a} {v.attrib[a]!r}" for a in ("sign", "symbol", "alias", "axisSystem") if v.attrib.get(a)]
-        dv.extra = "; ".join(extra)
-        dv.refs = self.prov_refs(f, v)
+        initial = self.num(v, "initialValue")
+        vmin, vmax = self.num(v, "minValue"), self.num(v, "maxValue")
+        extra = "; ".join(f"{a} {v.attrib[a]!r}" for a in ("sign", "symbol", "alias", "axisSystem") if v.attrib.get(a))
+        refs = self.prov_refs(f, v)
+        calc = None
         c = v.find("calculation")
         if c is not None:
             m = c.find("math")
             if m is None or len(c.children) != 1:
                 self.err(c, "<calculation> must hold exactly one <math> element")
             else:
-                dv.calc = m
-        return dv
+                calc = m
+        return DVar(vid, _words(v.attrib.get("name", vid)), v.attrib.get("units", "").strip(), v, _words(desc),
+                    marker, initial, vmin, vmax,
+                    is_input=any(v.find(t) is not None for t in ("isInput", "isControl", "isDisturbance")),
+                    is_output=v.find("isOutput") is not None,
+                    flags=[t for t in ("isControl", "isDisturbance", "isState", "isStateDeriv", "isStdAIAA")
+                           if v.find(t) is not None],
+                    extra=extra, refs=refs, calc=calc)
 
     def gridded(self, f: DaveFile, g: XNode, key: str, unc: str) -> DGrid | None:
         self.expect(g, ("description", "provenance", "provenanceRef", "breakpointRefs", "dataTable"),
@@ -370,15 +387,8 @@ class DaveParser:
                 self.err(r, f"bpRef '{bid}' names no <breakpointDef>")
                 return None
             axes.append((bid, f.bps[bid][0]))
-        try:
-            data = np.asarray(_numbers(dt.itertext()), dtype=float)
-        except ValueError:
-            self.err(dt, f"table '{key}': <dataTable> holds something that is not a number")
-            return None
-        want = int(np.prod([len(a) for _, a in axes]))
-        if data.size != want:
-            dims = " x ".join(str(len(a)) for _, a in axes)
-            self.err(dt, f"table '{key}' has {data.size} values but its breakpoints ({dims}) need {want}")
+        data = self.floats(dt, f"table '{key}': <dataTable>")
+        if data is None or not self.fills(dt, f"table '{key}'", data, axes, True):
             return None
         d = g.find("description")
         return DGrid(key, g.attrib.get("name", key), axes, data, g, _words(d.itertext()) if d is not None else "",
@@ -392,11 +402,10 @@ class DaveParser:
             return None
         rows = []
         for p in u.findall("dataPoint"):
-            try:
-                rows.append(_numbers(p.itertext()))
-            except ValueError:
-                self.err(p, f"ungridded table '{key}': a <dataPoint> holds something that is not a number")
+            row = self.floats(p, f"ungridded table '{key}': a <dataPoint>")
+            if row is None:
                 return None
+            rows.append(row)
         if not rows or len({len(r) for r in rows}) != 1 or len(rows[0]) < 2:
             self.err(u, f"ungridded table '{key}': every <dataPoint> needs the same number (>= 2) of values")
             return None
@@ -421,22 +430,14 @@ class DaveParser:
                 return None
             axes: list[Axis] = []
             for p in pts:
-                try:
-                    arr = np.asarray(_numbers(p.itertext()), dtype=float)
-                except ValueError:
-                    self.err(p, f"function '{name}': <independentVarPts> holds something that is not a number")
+                arr = self.floats(p, f"function '{name}': <independentVarPts>")
+                if arr is None:
                     return None
                 self.check_bps(p, f"function '{name}'", arr)
                 axes.append((None, arr))
                 indeps.append(self.indep(p))
-            try:
-                data = np.asarray(_numbers(dep.itertext()), dtype=float)
-            except ValueError:
-                self.err(dep, f"function '{name}': <dependentVarPts> holds something that is not a number")
-                return None
-            want = int(np.prod([len(a) for _, a in axes]))
-            if data.size != want:
-                self.err(dep, f"function '{name}' has {data.size} values but its breakpoints need {want}")
+            data = self.floats(dep, f"function '{name}': <dependentVarPts>")
+            if data is None or not self.fills(dep, f"function '{name}'", data, axes, False):
                 return None
             tab = DGrid(f"fn{k + 1}", name, axes, data, fn, "", refs)
             depvar = dep.attrib.get("varID", "")
