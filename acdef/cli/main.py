@@ -451,7 +451,7 @@ def cmd_codegen(args) -> int:
     return 0
 
 
-def cmd_import_daveml(args) -> int:
+def cmd_import_daveml(args: argparse.Namespace) -> int:
     from acdef.interop.daveml import run_import
 
     run = run_import(args.files, args.output, engine_out=args.engine_out, overlay=args.overlay, skip=args.skip or (),

@@ -152,7 +152,7 @@ def import_daveml(paths: Sequence[str | Path], overlay: Doc | None = None, skip:
 
 # -- the import-daveml command ---------------------------------------------------------------
 
-HEADER_NOTE = "Regenerate rather than edit by hand; the mapping table is documented in acdef/daveml/importer.py."
+HEADER_NOTE = "Regenerate rather than edit by hand; the mapping table is documented in acdef/interop/daveml/importer.py."
 
 
 @dataclass
