@@ -152,7 +152,9 @@ def import_daveml(paths: Sequence[str | Path], overlay: Doc | None = None, skip:
 
 # -- the import-daveml command ---------------------------------------------------------------
 
-HEADER_NOTE = "Regenerate rather than edit by hand; the mapping table is documented in acdef/interop/daveml/importer.py."
+#: second line of the generated files' header
+HEADER_NOTE = ("Regenerate rather than edit by hand; the mapping table is documented in"
+               " acdef/interop/daveml/importer.py.")
 
 
 @dataclass
