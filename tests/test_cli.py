@@ -27,7 +27,8 @@ def test_list_names_bundled_aircraft():
 
 def test_info_states_controls_in_order_with_path():
     info = js("info", "f16")
-    assert [s["name"] for s in info["states"]][:12] == ["vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "xe", "ye", "h"]
+    assert [s["name"] for s in info["states"]][:12] == ["vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r",
+                                                         "xe", "ye", "h"]
     assert info["states"][12]["name"] == "power"
     assert [c["name"] for c in info["controls"]] == ["throttle", "elevator", "aileron", "rudder"]
     assert info["controls"][2]["max"] == 21.5 and info["path"].endswith("f16.yaml")
@@ -183,6 +184,87 @@ def test_set_changes_the_model():
     assert a["coefficients"]["Cm"] != b["coefficients"]["Cm"]
     # Cm shift = (xcg_ref - xcg) CZ
     assert b["coefficients"]["Cm"] - a["coefficients"]["Cm"] == pytest.approx(0.1 * a["coefficients"]["CZ"])
+
+
+def test_trim_user_errors_are_one_line_with_exit_2(capsys):
+    from acdef.cli.main import main
+
+    for argv, line in [
+        (["--free", "alpha,bogus"], "acdef: error: --free/--fix: unknown or held name 'bogus'"),
+        (["--fix", "bogus=1"], "acdef: error: --free/--fix: unknown or held name 'bogus'"),
+        (["--free", "alpha,power"], "acdef: error: --free/--fix: power is held at its trim value (P_a = P_c)"
+                                    " and cannot be free"),
+        (["--free", "alpha,theta", "--fix", "alpha=0.1"], "acdef: error: trim: alpha: both free and fixed"),
+        (["--fix", "elevator=99"], "acdef: error: trim: fixed elevator = 99 is outside its limits [-25, 25]"),
+    ]:
+        assert main(["trim", "f16", *argv]) == 2
+        err = capsys.readouterr().err
+        assert err.splitlines() == [line]
+
+
+def test_linearize_and_sim_report_a_failed_trim_with_exit_1(capsys, tmp_path):
+    from acdef.cli.main import main
+
+    assert main(["linearize", "f16", "--vt", "150", "--h", "40000"]) == 1
+    assert capsys.readouterr().err.startswith("acdef: error: trim did not converge in 200 iterations")
+    assert main(["sim", "f16", "--vt", "150", "--h", "40000", "--out", str(tmp_path / "x.csv"), "--plot", ""]) == 1
+    assert capsys.readouterr().err.startswith("acdef: error: cannot start from trim: trim did not converge")
+
+
+def test_an_internal_key_error_is_a_bug_not_a_user_error(monkeypatch):
+    # before the TrimError family, any KeyError became "unknown or held name": a bug looked like a typo
+    from acdef.cli.main import main
+    from acdef.dynamics.plant import Plant
+
+    def broken(self, x, u):
+        raise KeyError("internal table index")
+
+    monkeypatch.setattr(Plant, "deriv", broken)
+    with pytest.raises(KeyError, match="internal table index"):
+        main(["trim", "f16"])
+    with pytest.raises(KeyError, match="internal table index"):
+        main(["sim", "f16", "--free", "alpha,theta,throttle,elevator", "--out", "", "--plot", ""])
+
+
+def test_an_uncaught_bug_keeps_its_traceback_and_exits_1():
+    code = ("import sys\nfrom acdef.dynamics.plant import Plant\n"
+            "def broken(self, x, u):\n    raise KeyError('internal')\n"
+            "Plant.deriv = broken\nfrom acdef.cli.main import main\nsys.exit(main(['trim', 'f16']))\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 1 and "Traceback" in r.stderr and "KeyError: 'internal'" in r.stderr
+    assert "unknown or held name" not in r.stderr
+
+
+def test_module_docstring_lists_every_command_and_no_other():
+    import importlib
+    import re
+
+    cli_main = importlib.import_module("acdef.cli.main")  # acdef.cli.main is also the function's name
+    commands = re.search(r"\{([a-z,-]+)\}", cli_main.make_parser().format_usage()).group(1).split(",")
+    listed = re.findall(r"^  ([a-z][a-z-]*)  ", cli_main.__doc__, flags=re.M)
+    assert listed == commands and len(commands) >= 10
+
+
+def test_readme_command_list_shows_every_command():
+    import re
+    from pathlib import Path
+
+    from acdef.cli.main import make_parser
+
+    commands = re.search(r"\{([a-z,-]+)\}", make_parser().format_usage()).group(1).split(",")
+    text = (Path(__file__).resolve().parent.parent / "README.md").read_text()
+    block = text.split("## Commands")[1].split("```")[1]
+    shown = {ln.split()[1] for ln in block.splitlines() if ln.startswith("acdef ")}
+    assert shown == set(commands)
+
+
+def test_entry_point_and_module_run_the_same_main():
+    import acdef.cli
+    from acdef.cli.main import main
+
+    assert acdef.cli.main is main
+    r = subprocess.run([sys.executable, "-m", "acdef.cli", "--version"], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.startswith("acdef ")
 
 
 def test_every_option_is_documented():

@@ -1,30 +1,45 @@
-"""Control input time histories: the spec's square-wave builder (mksqw), step, pulse, CSV."""
+"""Control input time histories: the spec's square-wave builder (mksqw), step, pulse, CSV,
+and :func:`control_history`, which turns one :class:`InputSpec` into the controls of a run.
+
+Times in s; amplitudes in the control's units (deg for surfaces).  Mistakes raise
+:class:`~acdef.errors.UsageError` naming the ``acdef sim`` option at fault.
+"""
 
 from __future__ import annotations
 
 import csv
+from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
+import numpy.typing as npt
 
 from acdef.errors import UsageError
+
+FloatArray = npt.NDArray[np.float64]
 
 #: longest time history accepted (samples); 10^7 is 69 h at the spec's 0.025 s
 MAX_SAMPLES = 10_000_000
 
+#: run length when neither --duration nor an input file gives one, s
+DEFAULT_DURATION = 10.0
 
-def time_grid(dt: float, duration: float) -> np.ndarray:
+
+def time_grid(dt: float, duration: float) -> FloatArray:
     """0, dt, ..., duration (401 points for dt = 0.025, duration = 10, as the spec)."""
     if not (np.isfinite(dt) and np.isfinite(duration)) or dt <= 0 or duration <= 0:
         raise UsageError(f"--dt and --duration must be positive finite numbers (got {dt:g} and {duration:g})")
     n = int(round(duration / dt))
     if n + 1 > MAX_SAMPLES:
         raise UsageError(f"--duration / --dt gives {n + 1} samples; at most {MAX_SAMPLES} are allowed")
-    return np.arange(n + 1) * dt
+    grid: FloatArray = np.arange(n + 1, dtype=np.float64) * dt
+    return grid
 
 
-def mksqw(amplitude: float, width: float, pattern: list[int], delay: float, dt: float, duration: float
-          ) -> tuple[np.ndarray, np.ndarray]:
+def mksqw(amplitude: float, width: float, pattern: Sequence[int], delay: float, dt: float, duration: float
+          ) -> tuple[FloatArray, FloatArray]:
     """Square waves of alternating sign: pulse k lasts ``pattern[k] * width`` s, after ``delay`` s.
 
     ``[1, 1]`` is a doublet (+A for width, then -A for width); ``[3, 2, 1, 1]`` the 3-2-1-1.
@@ -44,17 +59,20 @@ def mksqw(amplitude: float, width: float, pattern: list[int], delay: float, dt: 
     return t, u
 
 
-def step(amplitude: float, delay: float, dt: float, duration: float) -> tuple[np.ndarray, np.ndarray]:
+def step(amplitude: float, delay: float, dt: float, duration: float) -> tuple[FloatArray, FloatArray]:
+    """0 before ``delay`` s, ``amplitude`` from then on; returns (t, u)."""
     t = time_grid(dt, duration)
     return t, np.where(np.arange(len(t)) >= int(round(delay / dt)), amplitude, 0.0)
 
 
-def pulse(amplitude: float, width: float, delay: float, dt: float, duration: float):
+def pulse(amplitude: float, width: float, delay: float, dt: float, duration: float
+          ) -> tuple[FloatArray, FloatArray]:
+    """One pulse of ``amplitude`` lasting ``width`` s after ``delay`` s; returns (t, u)."""
     return mksqw(amplitude, width, [1], delay, dt, duration)
 
 
-def read_csv(path: str | Path, controls: list[str], symbols: list[str]) -> tuple[np.ndarray, dict[str, np.ndarray],
-                                                                                 dict[str, np.ndarray]]:
+def read_csv(path: str | Path, controls: Sequence[str], symbols: Sequence[str]
+             ) -> tuple[FloatArray, dict[str, FloatArray], dict[str, FloatArray]]:
     """A time history: column ``time`` [s], then control names/symbols (absolute values) or
     ``delta_<control>`` (increments added to trim).  Returns (t, absolute, increments)."""
     path = Path(path)
@@ -74,7 +92,7 @@ def read_csv(path: str | Path, controls: list[str], symbols: list[str]) -> tuple
     if "time" not in head:
         raise UsageError(f"{path}:{hline}:1: missing column 'time' (header: {', '.join(head)})")
     names = {**{s: c for s, c in zip(symbols, controls)}, **{c: c for c in controls}}
-    data = []
+    rows_read: list[list[float]] = []
     for n, r in body:
         if len(r) != len(head):
             raise UsageError(f"{path}:{n}: {len(r)} values, the header has {len(head)}")
@@ -84,12 +102,13 @@ def read_csv(path: str | Path, controls: list[str], symbols: list[str]) -> tuple
             raise UsageError(f"{path}:{n}: every value must be a number") from None
         if not all(np.isfinite(vals)):
             raise UsageError(f"{path}:{n}: values must be finite (no nan/inf)")
-        data.append(vals)
-    data = np.array(data)
+        rows_read.append(vals)
+    data = np.array(rows_read, dtype=float)
     t = data[:, head.index("time")]
     if np.any(np.diff(t) <= 0):
         raise UsageError(f"{path}: 'time' must be strictly increasing")
-    absolute, delta = {}, {}
+    absolute: dict[str, FloatArray] = {}
+    delta: dict[str, FloatArray] = {}
     for j, h in enumerate(head):
         if h == "time":
             continue
@@ -103,3 +122,72 @@ def read_csv(path: str | Path, controls: list[str], symbols: list[str]) -> tuple
             raise UsageError(f"{path}:{hline}: two columns give {names[h]} ('{head[j]}')")
         target[names[h]] = data[:, j]
     return t, absolute, delta
+
+
+InputKind = Literal["hold", "doublet", "step", "pulse", "file"]
+
+
+@dataclass(frozen=True)
+class InputSpec:
+    """One input of a run, added to the trim controls.
+
+    ``hold``: none (trim hold); ``doublet``: square waves of alternating sign (:func:`mksqw`,
+    pulse k lasting ``pattern[k] * width`` s); ``step``; ``pulse`` (one, ``width`` s long);
+    ``file``: a CSV time history (:func:`read_csv`).  ``control`` is a control name or symbol.
+    """
+
+    kind: InputKind = "hold"
+    control: str = ""
+    amplitude: float = 1.0  # control units (deg for surfaces)
+    width: float = 2.0  # s
+    pattern: tuple[int, ...] = (1, 1)
+    delay: float = 3.0  # s
+    path: str = ""
+
+    def describe(self, unit: str = "") -> str:
+        """A plot title's words for this input, ``unit`` the control's units."""
+        unit = "" if unit in ("nd", "") else f" {unit}"
+        if self.kind == "doublet":
+            return f"{self.control} {'-'.join(map(str, self.pattern))} input, {self.amplitude:g}{unit}"
+        if self.kind in ("step", "pulse"):
+            return f"{self.control} {self.kind}, {self.amplitude:g}{unit}"
+        return f"input {self.path}" if self.kind == "file" else "trim hold"
+
+
+def control_history(spec: InputSpec, u_trim: npt.ArrayLike, controls: Sequence[str], symbols: Sequence[str],
+                    dt: float, duration: float | None = None) -> tuple[FloatArray, FloatArray]:
+    """Times ``t`` (step ``dt`` s) and controls ``U`` (one row per time): ``u_trim`` plus ``spec``.
+
+    ``duration`` [s] defaults to the input file's last time, else :data:`DEFAULT_DURATION`.
+    A file's columns are interpolated linearly onto ``t`` (held beyond its ends); absolute
+    columns replace the trim value, ``delta_`` columns add to it.
+    """
+    u0 = np.asarray(u_trim, dtype=float)
+    if spec.kind == "file":
+        t_in, absolute, delta = read_csv(spec.path, controls, symbols)
+        t = time_grid(dt, float(t_in[-1]) if duration is None else duration)
+        U = np.repeat(u0[None], len(t), axis=0)
+        for name, col in absolute.items():
+            U[:, list(controls).index(name)] = np.interp(t, t_in, col)
+        for name, col in delta.items():
+            U[:, list(controls).index(name)] += np.interp(t, t_in, col)
+        return t, U
+    duration = DEFAULT_DURATION if duration is None else duration
+    t = time_grid(dt, duration)
+    U = np.repeat(u0[None], len(t), axis=0)
+    if spec.kind == "hold":
+        return t, U
+    if spec.control in controls:
+        j = list(controls).index(spec.control)
+    elif spec.control in symbols:
+        j = list(symbols).index(spec.control)
+    else:
+        raise UsageError(f"--{spec.kind}: unknown control '{spec.control}' (have: {', '.join(controls)})")
+    if spec.kind == "doublet":
+        _, du = mksqw(spec.amplitude, spec.width, spec.pattern, spec.delay, dt, duration)
+    elif spec.kind == "step":
+        _, du = step(spec.amplitude, spec.delay, dt, duration)
+    else:
+        _, du = pulse(spec.amplitude, spec.width, spec.delay, dt, duration)
+    U[:, j] += du
+    return t, U

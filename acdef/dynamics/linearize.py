@@ -7,10 +7,36 @@ Perturbations are 1 % of the trim value, or 0.01 where that value is 0, applied 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any, Protocol
 
 import numpy as np
+import numpy.typing as npt
 
 from acdef.dynamics.plant import Plant
+from acdef.dynamics.states import N_RIGID
+
+FloatArray = npt.NDArray[np.float64]
+#: one eigenvalue's description (see :meth:`LinearModel.modes`)
+Mode = dict[str, Any]
+
+
+class System(Protocol):
+    """What linearize needs: named states and controls and a (batch) derivative f(x, u)."""
+
+    @property
+    def state_names(self) -> list[str]: ...
+    @property
+    def control_names(self) -> list[str]: ...
+    def deriv(self, x: FloatArray, u: FloatArray) -> FloatArray: ...
+
+
+class OperatingPoint(Protocol):
+    """A state and control vector, e.g. a :class:`~acdef.dynamics.trim.TrimResult`."""
+
+    @property
+    def x(self) -> FloatArray: ...
+    @property
+    def u(self) -> FloatArray: ...
 
 LON_STATES = ("vt", "alpha", "theta", "q", "h")
 LAT_STATES = ("beta", "phi", "psi", "p", "r")
@@ -20,10 +46,10 @@ LAT_STATES = ("beta", "phi", "psi", "p", "r")
 class LinearModel:
     """x-dot = A x + B u, y = C x + D u, with named rows and columns."""
 
-    A: np.ndarray
-    B: np.ndarray
-    C: np.ndarray
-    D: np.ndarray
+    A: FloatArray
+    B: FloatArray
+    C: FloatArray
+    D: FloatArray
     states: list[str]
     controls: list[str]
     outputs: list[str]
@@ -35,13 +61,15 @@ class LinearModel:
         return LinearModel(self.A[np.ix_(i, i)], self.B[np.ix_(i, j)], self.C[np.ix_(k, i)],
                            self.D[np.ix_(k, j)], list(states), list(controls), list(states))
 
-    def modes(self) -> list[dict]:
-        """Eigenvalues with natural frequency [rad/s], damping ratio, or time constant [s]."""
-        out = []
+    def modes(self) -> list[Mode]:
+        """Eigenvalues (one of each conjugate pair) sorted by magnitude: ``real``, ``imag`` [1/s],
+        ``kind`` (``oscillatory``: ``wn`` [rad/s], ``zeta``, ``period`` [s]; ``real``:
+        ``time_constant`` [s], None for a zero eigenvalue, negative for an unstable one)."""
+        out: list[Mode] = []
         for lam in sorted(np.linalg.eigvals(self.A), key=lambda z: (abs(z), z.imag)):
             if lam.imag < -1e-12:
                 continue
-            d = {"real": float(lam.real), "imag": float(lam.imag)}
+            d: Mode = {"real": float(lam.real), "imag": float(lam.imag)}
             if abs(lam.imag) > 1e-12:
                 wn = abs(lam)
                 d.update(kind="oscillatory", wn=float(wn), zeta=float(-lam.real / wn),
@@ -56,29 +84,31 @@ class LinearModel:
 ZERO = 1e-8
 
 
-def perturbations(v: np.ndarray) -> np.ndarray:
+def perturbations(v: FloatArray) -> FloatArray:
     """1 % of each value, 0.01 where it is zero (spec, 'Detailed Linearization Example')."""
-    d = 0.01 * np.abs(v)
+    d: FloatArray = 0.01 * np.abs(v)
     d[np.abs(v) < ZERO] = 0.01
     return d
 
 
-def linearize(plant: Plant, x0, u0: np.ndarray | None = None) -> LinearModel:
+def linearize(plant: System, x0: OperatingPoint | npt.ArrayLike, u0: npt.ArrayLike | None = None) -> LinearModel:
     """Full A, B, C, D at (x0, u0); both perturbations of each column are one batch call.
 
     ``x0`` may be an operating point with ``.x`` and ``.u`` (a :class:`~acdef.dynamics.trim.TrimResult`),
     in which case ``u0`` is omitted: ``linearize(plant, trim(plant))``.
     """
     if u0 is None:
-        if not (hasattr(x0, "x") and hasattr(x0, "u")):
+        xs, us = getattr(x0, "x", None), getattr(x0, "u", None)
+        if xs is None or us is None:
             raise TypeError("linearize(plant, x0, u0) or linearize(plant, operating_point)")
-        x0, u0 = x0.x, x0.u
-    x0 = np.asarray(x0, dtype=float)
-    u0 = np.asarray(u0, dtype=float)
-    n, m = len(x0), len(u0)
-    dx, du = perturbations(x0), perturbations(u0)
-    X = np.repeat(x0[None], 2 * (n + m), axis=0)
-    U = np.repeat(u0[None], 2 * (n + m), axis=0)
+    else:
+        xs, us = x0, u0
+    xa = np.asarray(xs, dtype=float)
+    ua = np.asarray(us, dtype=float)
+    n, m = len(xa), len(ua)
+    dx, du = perturbations(xa), perturbations(ua)
+    X = np.repeat(xa[None], 2 * (n + m), axis=0)
+    U = np.repeat(ua[None], 2 * (n + m), axis=0)
     for j in range(n):
         X[2 * j, j] += dx[j] / 2
         X[2 * j + 1, j] -= dx[j] / 2
@@ -95,7 +125,7 @@ def linearize(plant: Plant, x0, u0: np.ndarray | None = None) -> LinearModel:
 def partitions(plant: Plant, lm: LinearModel) -> dict[str, LinearModel]:
     """Longitudinal (vt alpha theta q h + engine power) and lateral-directional (beta phi psi p r)."""
     ctl = {c.name: c.partition for c in plant.built.controls}
-    extra = plant.state_names[12:]
+    extra = plant.state_names[N_RIGID:]
     lon = lm.part(list(LON_STATES) + extra, [c for c in lm.controls if ctl[c] == "lon"])
     lat = lm.part(list(LAT_STATES), [c for c in lm.controls if ctl[c] == "lat"])
     return {"lon": lon, "lat": lat}

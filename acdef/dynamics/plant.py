@@ -1,42 +1,54 @@
 """The one 6-DOF engine as seen by trim, linearize, simulate: ``xdot = f(x, u)``.
 
 ``x`` has shape ``(n,)`` or ``(N, n)`` (a batch), ``u`` ``(m,)`` or ``(N, m)``; one code
-path serves both.  States are in :attr:`Plant.state_names` order (rad, ft/s, ft),
-controls in :attr:`Plant.control_names` order (deg for surfaces).
+path serves both.  States are in :attr:`Plant.state_names` order (rad, ft/s, ft; the
+rigid-body states first, see :class:`acdef.dynamics.states.State`), controls in
+:attr:`Plant.control_names` order (deg for surfaces).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal, Protocol
 
 import numpy as np
+import numpy.typing as npt
 
 from acdef.backends.interp import Interpreter
 from acdef.compile import build
+from acdef.dynamics.states import State
+
+FloatArray = npt.NDArray[np.float64]
+
+
+class Evaluator(Protocol):
+    """What the plant needs of a back end: one value (float or array) per program input in,
+    the outputs out (the interpreter, or :func:`acdef.backends.backend`'s objects)."""
+
+    def run(self, values: list[Any]) -> list[Any]: ...
 
 
 class Plant:
     """A loaded aircraft with an evaluator (the interpreter unless a back end is given)."""
 
-    def __init__(self, built: build.Built, backend: Any | None = None):
+    def __init__(self, built: build.Built, backend: Evaluator | None = None):
         self.built = built
         self.program = built.program
-        self.state_names = [s.name for s in built.states]
-        self.state_units = [s.units for s in built.states]
-        self.control_names = [c.name for c in built.controls]
-        self.control_symbols = [c.symbol for c in built.controls]
-        self.control_units = [c.units for c in built.controls]
-        self.u_min = np.array([c.min for c in built.controls])
-        self.u_max = np.array([c.max for c in built.controls])
+        self.state_names: list[str] = [s.name for s in built.states]
+        self.state_units: list[str] = [s.units for s in built.states]
+        self.control_names: list[str] = [c.name for c in built.controls]
+        self.control_symbols: list[str] = [c.symbol for c in built.controls]
+        self.control_units: list[str] = [c.units for c in built.controls]
+        self.u_min: FloatArray = np.array([c.min for c in built.controls], dtype=float)
+        self.u_max: FloatArray = np.array([c.max for c in built.controls], dtype=float)
         self.n, self.m = len(self.state_names), len(self.control_names)
         self._xdot_names = [f"xdot.{s}" for s in self.state_names]
-        self._deriv = backend or Interpreter(self.program, self._xdot_names)
-        self._all = None
+        self._deriv: Evaluator = backend or Interpreter(self.program, self._xdot_names)
+        self._all: Interpreter | None = None
 
     # -- construction --
     @classmethod
-    def load(cls, aircraft: str | Path, sets: dict | None = None) -> Plant:
+    def load(cls, aircraft: str | Path, sets: dict[str, Any] | None = None) -> Plant:
         return cls(build.load(aircraft, sets))
 
     @property
@@ -47,55 +59,59 @@ class Plant:
     def path(self) -> Path:
         return self.built.path
 
-    def _inputs(self, x, u) -> list:
-        x = np.asarray(x, dtype=float)
-        u = np.asarray(u, dtype=float)
-        if x.shape[-1] != self.n or u.shape[-1] != self.m:
-            raise ValueError(f"x needs {self.n} states and u {self.m} controls; got {x.shape[-1]} and {u.shape[-1]}")
-        if x.ndim == 1 and u.ndim == 1:
-            return x.tolist() + u.tolist()
-        return [x[..., i] for i in range(self.n)] + [u[..., j] for j in range(self.m)]
+    def _inputs(self, x: npt.ArrayLike, u: npt.ArrayLike) -> list[Any]:
+        xa = np.asarray(x, dtype=float)
+        ua = np.asarray(u, dtype=float)
+        if xa.shape[-1] != self.n or ua.shape[-1] != self.m:
+            raise ValueError(f"x needs {self.n} states and u {self.m} controls; got {xa.shape[-1]} and {ua.shape[-1]}")
+        if xa.ndim == 1 and ua.ndim == 1:
+            values: list[Any] = xa.tolist() + ua.tolist()
+            return values
+        return [xa[..., i] for i in range(self.n)] + [ua[..., j] for j in range(self.m)]
 
     # -- evaluation --
-    def saturate(self, u: np.ndarray) -> np.ndarray:
+    def saturate(self, u: npt.ArrayLike) -> FloatArray:
         """Clip commands to the control limits (trim and simulation do; ``eval`` does not)."""
-        return np.clip(u, self.u_min, self.u_max)
+        clipped: FloatArray = np.clip(np.asarray(u, dtype=float), self.u_min, self.u_max)
+        return clipped
 
-    def deriv(self, x, u) -> np.ndarray:
+    def deriv(self, x: npt.ArrayLike, u: npt.ArrayLike) -> FloatArray:
         """State derivative f(x, u), same leading shape as x."""
         vals = self._deriv.run(self._inputs(x, u))
         if all(type(v) is float for v in vals):
             return np.array(vals)
         return np.stack(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in vals]), axis=-1)
 
-    def evaluate(self, x, u) -> dict[str, Any]:
+    def evaluate(self, x: npt.ArrayLike, u: npt.ArrayLike) -> dict[str, Any]:
         """Every named output of the model (coefficients, thrust, xdot.*, mach, qbar, variables, ...)."""
         return self._all_outputs(self._inputs(x, u))
 
-    def _all_outputs(self, values) -> dict[str, float]:
+    def _all_outputs(self, values: list[Any]) -> dict[str, Any]:
         """All outputs from a flat list of program inputs (x, u, then any overrides)."""
         if self._all is None:
             self._all = Interpreter(self.program)
         return dict(zip(self._all.output_names, self._all.run(list(values))))
 
-    def trim_values(self, x, u) -> dict[str, float]:
+    def trim_values(self, x: npt.ArrayLike, u: npt.ArrayLike) -> dict[str, float]:
         """Values that states with a trim rule (engine power: P_a = P_c) take at (x, u)."""
         out = self.evaluate(x, u)
         return {n: out[f"trim.{n}"] for n in self.built.trim_exprs}
 
-    def default_x(self) -> np.ndarray:
+    def default_x(self) -> FloatArray:
+        """The file's trim airspeed and altitude, every declared state at its ``initial``, else 0."""
         x = np.zeros(self.n)
         spec = self.built.aircraft.trim
-        x[0], x[11] = spec.vt, spec.h
+        x[State.VT], x[State.H] = spec.vt, spec.h
         for s in self.built.aircraft.states:
             x[self.state_names.index(s.name)] = s.initial
         return x
 
-    def default_u(self) -> np.ndarray:
-        return np.array([c.trim_guess for c in self.built.controls])
+    def default_u(self) -> FloatArray:
+        """Every control at its ``trim_guess``."""
+        return np.array([c.trim_guess for c in self.built.controls], dtype=float)
 
-    def index(self, name: str) -> tuple[str, int]:
-        """('x', i) or ('u', j) for a state or control name/symbol."""
+    def index(self, name: str) -> tuple[Literal["x", "u"], int]:
+        """('x', i) or ('u', j) for a state or control name/symbol; :class:`KeyError` for any other name."""
         if name in self.state_names:
             return "x", self.state_names.index(name)
         if name in self.control_names:

@@ -1,51 +1,80 @@
-"""Batch simulation from an operating point: control history in, state and output history out."""
+"""Batch simulation from an operating point: control history in, state and output history out.
+
+Files are written by :mod:`acdef.io.csvout` (``write_csv(trajectory, path)``) and
+:mod:`acdef.io.plot` (``write_plot(trajectory, path)``), which take a :class:`Trajectory`.
+"""
 
 from __future__ import annotations
 
-import csv
-import io
+from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from acdef.dynamics.integrate import integrate
 from acdef.dynamics.plant import Plant
-from acdef.io.atomic import atomic_write
+from acdef.dynamics.states import N_RIGID, State
+from acdef.io.plot import Panel
+
+FloatArray = npt.NDArray[np.float64]
 
 DERIVED_COLUMNS = ("mach", "qbar", "nz", "ax", "ay", "az", "gamma", "alpha_deg", "beta_deg", "thrust")
 
 
 @dataclass
 class Trajectory:
-    t: np.ndarray  # (K,)
-    x: np.ndarray  # (K, n)
-    u: np.ndarray  # (K, m), saturated as applied
-    outputs: dict[str, np.ndarray]
+    t: FloatArray  # (K,) s
+    x: FloatArray  # (K, n)
+    u: FloatArray  # (K, m), saturated as applied
+    outputs: dict[str, FloatArray]  # each (K,)
     state_names: list[str]
     control_names: list[str]
 
-    def columns(self) -> tuple[list[str], np.ndarray]:
+    def columns(self) -> tuple[list[str], FloatArray]:
+        """CSV columns: time, the states, the controls, then the derived outputs."""
         names = ["time"] + self.state_names + self.control_names + list(self.outputs)
         data = np.column_stack([self.t, self.x, self.u] + [self.outputs[k] for k in self.outputs])
         return names, data
 
+    def panels(self) -> list[Panel]:
+        """The usual response panels: airspeed, flow angles, attitudes, rates, altitude, nz, controls."""
+        X, U, deg = self.x, self.u, np.degrees
+        ctl = list(enumerate(self.control_names))
+        return [
+            Panel("airspeed [ft/s]", [("vt", X[:, State.VT])]),
+            Panel("flow angles [deg]", [("alpha", deg(X[:, State.ALPHA])), ("beta", deg(X[:, State.BETA]))]),
+            Panel("Euler angles [deg]", [("phi", deg(X[:, State.PHI])), ("theta", deg(X[:, State.THETA])),
+                                         ("psi", deg(X[:, State.PSI]))]),
+            Panel("body rates [deg/s]", [("p", deg(X[:, State.P])), ("q", deg(X[:, State.Q])),
+                                         ("r", deg(X[:, State.R]))]),
+            Panel("altitude [ft]", [("h", X[:, State.H])]),
+            Panel("normal load factor nz [g]", [("nz", self.outputs["nz"])]),
+            Panel("surfaces [deg]", [(n, U[:, j]) for j, n in ctl if n != "throttle"]),
+            Panel("throttle / power", [(n, U[:, j]) for j, n in ctl if n == "throttle"]
+                  + [(n, X[:, i] / 100) for i, n in enumerate(self.state_names) if i >= N_RIGID], "no engine"),
+        ]
 
-def control_function(t: np.ndarray, U: np.ndarray):
-    """u(t) by linear interpolation of the samples (held beyond the ends)."""
-    def u_of_t(tt: float) -> np.ndarray:
-        k = np.searchsorted(t, tt, side="right") - 1
-        if k < 0:
-            return U[0]
-        if k >= len(t) - 1:
-            return U[-1]
-        f = (tt - t[k]) / (t[k + 1] - t[k])
-        return U[k] if f <= 1e-12 else U[k] + f * (U[k + 1] - U[k])
+
+def control_function(t: FloatArray, U: FloatArray) -> Callable[[float], FloatArray]:
+    """u(t) by linear interpolation of the samples ``U`` at times ``t`` (held beyond the ends)."""
+    last = len(t) - 1
+
+    def u_of_t(tt: float) -> FloatArray:
+        k = int(np.searchsorted(t, tt, side="right")) - 1
+        row: FloatArray
+        if k < 0 or k >= last:  # before the first sample or at/after the last
+            row = U[0] if k < 0 else U[-1]
+        else:
+            frac = (tt - t[k]) / (t[k + 1] - t[k])
+            row = U[k] if frac <= 1e-12 else U[k] + frac * (U[k + 1] - U[k])
+        return row
     return u_of_t
 
 
-def simulate(plant: Plant, x0: np.ndarray, t: np.ndarray, U: np.ndarray, method: str = "rk2",
-             deriv=None) -> Trajectory:
+def simulate(plant: Plant, x0: npt.ArrayLike, t: FloatArray, U: npt.ArrayLike, method: str = "rk2",
+             deriv: Any = None) -> Trajectory:
     """Integrate from ``x0`` with controls ``U`` (one row per time in ``t``), saturated to limits.
 
     ``deriv`` replaces the interpreter: a function f(x, u), or a generated back end whose
@@ -59,66 +88,3 @@ def simulate(plant: Plant, x0: np.ndarray, t: np.ndarray, U: np.ndarray, method:
     vals = plant.evaluate(X, U)
     outs = {k: np.broadcast_to(np.asarray(vals[k], dtype=float), t.shape).copy() for k in DERIVED_COLUMNS}
     return Trajectory(t, X, U, outs, plant.state_names, plant.control_names)
-
-
-def write_csv(traj: Trajectory, path: str | Path) -> None:
-    names, data = traj.columns()
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(names)
-    for row in data:
-        w.writerow([repr(float(v)) for v in row])
-    atomic_write(path, buf.getvalue().encode())
-
-
-def plot_formats() -> set[str]:
-    """File suffixes matplotlib can write (png, pdf, svg, ...)."""
-    from matplotlib.backend_bases import FigureCanvasBase
-
-    return set(FigureCanvasBase.get_supported_filetypes())
-
-
-def write_plot(traj: Trajectory, path: str | Path, title: str = "") -> None:
-    """The usual response panels, written atomically to ``path`` (format from its suffix)."""
-    atomic_write(path, plot_bytes(traj, Path(path).suffix.lstrip(".").lower() or "png", title))
-
-
-def plot_bytes(traj: Trajectory, fmt: str = "png", title: str = "") -> bytes:
-    """The usual response panels: airspeed, flow angles, attitudes, rates, altitude, controls, nz."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    t, X = traj.t, traj.x
-    s = {n: X[:, i] for i, n in enumerate(traj.state_names)}
-    deg = np.degrees
-    fig, ax = plt.subplots(4, 2, figsize=(11, 10), sharex=True)
-    panels = [
-        ("airspeed [ft/s]", [("vt", s["vt"])]),
-        ("flow angles [deg]", [("alpha", deg(s["alpha"])), ("beta", deg(s["beta"]))]),
-        ("Euler angles [deg]", [("phi", deg(s["phi"])), ("theta", deg(s["theta"])), ("psi", deg(s["psi"]))]),
-        ("body rates [deg/s]", [("p", deg(s["p"])), ("q", deg(s["q"])), ("r", deg(s["r"]))]),
-        ("altitude [ft]", [("h", s["h"])]),
-        ("normal load factor nz [g]", [("nz", traj.outputs["nz"])]),
-        ("surfaces [deg]", [(n, traj.u[:, j]) for j, n in enumerate(traj.control_names) if n != "throttle"]),
-        ("throttle / power", [(n, traj.u[:, j]) for j, n in enumerate(traj.control_names) if n == "throttle"]
-         + [(n, s[n] / 100) for n in traj.state_names[12:]]),
-    ]
-    for a, (label, lines) in zip(ax.flat, panels):
-        if not lines:
-            a.text(0.5, 0.5, "no engine", ha="center", va="center", transform=a.transAxes)
-        for name, y in lines:
-            a.plot(t, y, label=name)
-        a.set_ylabel(label)
-        a.grid(True, alpha=0.3)
-        if len(lines) > 1:
-            a.legend(loc="best", fontsize=8)
-    for a in ax[-1]:
-        a.set_xlabel("time [s]")
-    fig.suptitle(title)
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format=fmt, dpi=90)
-    plt.close(fig)
-    return buf.getvalue()

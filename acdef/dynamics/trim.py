@@ -1,11 +1,13 @@
-"""Trim (section III): Newton-Raphson on the eight trim equations.
+"""Trim (section III): the trim equations posed as ``F(z) = 0`` for :mod:`acdef.dynamics.newton`.
 
 Equations: vt-dot, alpha-dot, beta-dot, p-dot, q-dot, r-dot = 0 (17), the rate-of-climb
 constraint and the coordinated-turn constraint.  When p, q, r are free they are also tied
 to the turn rate by the steady-turn kinematics (p = -psidot sin(theta), q = psidot
 cos(theta) sin(phi), r = psidot cos(theta) cos(phi)), which makes the default problem
-square.  Gradients are central differences; convergence needs every |equation| and
-every |step| below ``tol`` (1e-8, as the spec).  Engine power is held at P_a = P_c.
+square.  The flight-path angle may itself be free (a glide: the rate-of-climb equation
+then picks gamma).  States with a trim rule (engine power: P_a = P_c) are not variables:
+they are set from the other variables at every evaluation.  Convergence needs every
+|equation| and every |step| below ``tol`` (1e-8, as the spec).
 
 Note: the extracted spec text of the coordinated-turn constraint lost its leading
 ``sin(phi) -``; the form used here, 0 = sin(phi) - G cos(beta) (sin(alpha) tan(theta) +
@@ -16,24 +18,71 @@ kinematics above (Stevens & Lewis).
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
+import numpy.typing as npt
 
 from acdef.backends.interp import Interpreter
 from acdef.compile.eom import G0
+from acdef.dynamics import newton
 from acdef.dynamics.plant import Plant
+from acdef.dynamics.states import State
+
+FloatArray = npt.NDArray[np.float64]
 
 DEFAULT_FREE = ("alpha", "beta", "phi", "theta", "p", "q", "r")
 EQUATIONS = ("vt_dot", "alpha_dot", "beta_dot", "p_dot", "q_dot", "r_dot", "rate_of_climb", "coordinated_turn")
+#: the body rates tied to the turn rate when free, in this order
+RATES = (("p", State.P), ("q", State.Q), ("r", State.R))
+#: the name that frees or fixes the flight-path angle
+GAMMA = "gamma"
 
+
+# -- errors ------------------------------------------------------------------------------
+
+class TrimError(ValueError):
+    """A trim request that cannot be posed or was not solved (the user's to fix, not a bug)."""
+
+
+class UnknownNameError(TrimError):
+    """A free or fixed name that is no state, control, control symbol or ``gamma``."""
+
+    def __init__(self, name: str):
+        super().__init__(f"unknown name '{name}'")
+        self.name = name
+
+
+class HeldNameError(TrimError):
+    """A state with a trim rule (engine power, P_a = P_c) listed as free."""
+
+    def __init__(self, name: str):
+        super().__init__(f"{name} is held at its trim value (P_a = P_c) and cannot be free")
+        self.name = name
+
+
+class ConflictError(TrimError):
+    """A name both free and fixed, or one variable fixed under two names."""
+
+
+class NotConvergedError(TrimError):
+    """Raised by :meth:`TrimResult.require_converged`; ``result`` is the failed trim."""
+
+    def __init__(self, message: str, result: TrimResult):
+        super().__init__(message)
+        self.result = result
+
+
+# -- result ------------------------------------------------------------------------------
 
 @dataclass
 class TrimResult:
     """A trimmed operating point: ``x``, ``u`` (state order / control order), and how it went."""
 
-    x: np.ndarray
-    u: np.ndarray
+    x: FloatArray
+    u: FloatArray
     converged: bool
     iterations: int
     residuals: dict[str, float]
@@ -43,9 +92,204 @@ class TrimResult:
     message: str = ""
     at_limit: list[str] = field(default_factory=list)
 
+    def require_converged(self, context: str = "") -> TrimResult:
+        """This result if it converged, else :class:`NotConvergedError` (``context`` prefixes the message)."""
+        if not self.converged:
+            raise NotConvergedError(context + self.message, self)
+        return self
 
-class TrimError(ValueError):
-    """A trim request that cannot be posed (bad condition, conflicting free/fixed names)."""
+
+# -- the problem ---------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Variable:
+    """One trim unknown or fixed value: a state ``x[index]``, a control ``u[index]``, or gamma."""
+
+    kind: Literal["x", "u", "gamma"]
+    index: int
+    name: str  # canonical: the state or control name (not a symbol), or "gamma"
+
+
+def resolve(plant: Plant, name: str) -> Variable:
+    """The variable a state name, control name or symbol, or ``gamma`` stands for."""
+    if name == GAMMA:
+        return Variable("gamma", 0, GAMMA)
+    try:
+        kind, i = plant.index(name)
+    except KeyError:
+        raise UnknownNameError(name) from None
+    return Variable(kind, i, plant.state_names[i] if kind == "x" else plant.control_names[i])
+
+
+def _canonical(plant: Plant, names: Iterable[str], skip_unknown: bool = False) -> dict[str, str]:
+    """Canonical name -> the spelling given; two spellings of one variable are a :class:`ConflictError`."""
+    out: dict[str, str] = {}
+    for n in names:
+        try:
+            key = resolve(plant, n).name
+        except UnknownNameError:
+            if not skip_unknown:
+                raise
+            key = n
+        if key in out and out[key] != n:
+            raise ConflictError(f"'{out[key]}' and '{n}' are the same variable")
+        out[key] = n
+    return out
+
+
+@dataclass
+class TrimProblem:
+    """The trim equations at one flight condition, as ``F(z) = 0`` over the free variables ``z``.
+
+    ``x0``, ``u0`` hold the fixed values (and the start for the free ones); ``gamma`` [rad]
+    is the flight-path angle (its start value when free), ``psidot`` [rad/s] the turn rate.
+    """
+
+    plant: Plant
+    x0: FloatArray
+    u0: FloatArray
+    gamma: float
+    psidot: float
+    variables: list[Variable]
+    held: list[str]  # states set by their trim rule
+    _held_eval: Interpreter | None = None
+    _held_idx: list[int] = field(default_factory=list)
+    _rates: list[tuple[str, State]] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self._rates = [(n, s) for n, s in RATES if n in self.names]
+        if self.held:
+            self._held_eval = Interpreter(self.plant.program, [f"trim.{n}" for n in self.held])
+            self._held_idx = [self.plant.state_names.index(n) for n in self.held]
+
+    @property
+    def names(self) -> list[str]:
+        return [v.name for v in self.variables]
+
+    @property
+    def rates_free(self) -> list[tuple[str, State]]:
+        """The body rates that are free, each with its steady-turn kinematic equation."""
+        return self._rates
+
+    @property
+    def equation_names(self) -> list[str]:
+        return list(EQUATIONS) + [f"{n}_kinematics" for n, _ in self.rates_free]
+
+    def bounds(self) -> tuple[FloatArray, FloatArray]:
+        """Control limits for free controls, unbounded otherwise."""
+        pl = self.plant
+        lo = np.array([pl.u_min[v.index] if v.kind == "u" else -np.inf for v in self.variables])
+        hi = np.array([pl.u_max[v.index] if v.kind == "u" else np.inf for v in self.variables])
+        return lo, hi
+
+    def start(self) -> FloatArray:
+        return np.array([self.x0[v.index] if v.kind == "x" else (self.u0[v.index] if v.kind == "u" else self.gamma)
+                         for v in self.variables], dtype=float)
+
+    def assemble(self, z: FloatArray) -> tuple[FloatArray, FloatArray, float]:
+        """(x, u, gamma) for free values ``z``, held states set by their trim rule."""
+        x, u, g = self.x0.copy(), self.u0.copy(), self.gamma
+        for v, val in zip(self.variables, z):
+            if v.kind == "x":
+                x[v.index] = val
+            elif v.kind == "u":
+                u[v.index] = val
+            else:
+                g = float(val)
+        if self._held_eval is not None:
+            vals = self._held_eval.run([float(val) for val in np.concatenate([x, u])])
+            for j, val in zip(self._held_idx, vals):
+                x[j] = val
+        return x, u, g
+
+    def residual(self, z: FloatArray) -> FloatArray:
+        """The trim equations at ``z``; nan where they are undefined (the solver then backs off)."""
+        try:
+            return self._equations(z)
+        except (ZeroDivisionError, ValueError, OverflowError):
+            return np.full(len(EQUATIONS) + len(self.rates_free), np.nan)
+
+    def _equations(self, z: FloatArray) -> FloatArray:
+        x, u, g = self.assemble(z)
+        xd = self.plant.deriv(x, u)
+        psidot = self.psidot
+        vt, al, be, ph, th = x[State.VT], x[State.ALPHA], x[State.BETA], x[State.PHI], x[State.THETA]
+        a = math.cos(al) * math.cos(be)
+        b = math.sin(ph) * math.sin(be) + math.cos(ph) * math.sin(al) * math.cos(be)
+        sg = math.sin(g)
+        roc = math.tan(th) - (a * b + sg * math.sqrt(max(a * a - sg * sg + b * b, 0.0))) / (a * a - sg * sg)
+        G = psidot * vt / G0
+        turn = math.sin(ph) - G * math.cos(be) * (math.sin(al) * math.tan(th) + math.cos(al) * math.cos(ph))
+        eqs = [xd[State.VT], xd[State.ALPHA], xd[State.BETA], xd[State.P], xd[State.Q], xd[State.R], roc, turn]
+        kin = {State.P: x[State.P] + psidot * math.sin(th), State.Q: x[State.Q] - psidot * math.cos(th) * math.sin(ph),
+               State.R: x[State.R] - psidot * math.cos(th) * math.cos(ph)}
+        eqs += [kin[s] for _, s in self.rates_free]
+        return np.array(eqs)
+
+
+def _check_finite(vt: float, h: float, gamma_deg: float | None, turn_rate_deg: float | None) -> None:
+    for name, v in (("vt", vt), ("h", h), ("gamma", gamma_deg), ("turn_rate", turn_rate_deg)):
+        if v is not None and not math.isfinite(v):
+            raise TrimError(f"{name} must be finite, got {v}")
+    if gamma_deg is not None and abs(gamma_deg) >= 90:
+        raise TrimError(f"gamma must be strictly between -90 and 90 deg, got {gamma_deg:g}")
+
+
+def _free_names(plant: Plant, free: list[str] | None, fix_given: dict[str, float]) -> list[str]:
+    """The free names as given, or the default set less whatever ``fix_given`` fixes."""
+    spec = plant.built.aircraft.trim
+    fixed = _canonical(plant, fix_given)
+    if free is None:
+        default = list(spec.free) if spec.free is not None else list(DEFAULT_FREE) + plant.control_names
+        # a name fixed on request leaves the default free set
+        return [n for n in default if resolve(plant, n).name not in fixed]
+    given = _canonical(plant, free, skip_unknown=True)
+    both = sorted(given[k] for k in set(given) & set(fixed))
+    if both:
+        raise ConflictError(f"{', '.join(both)}: both free and fixed")
+    return free
+
+
+def pose(plant: Plant, vt: float | None = None, h: float | None = None, gamma_deg: float | None = None,
+         turn_rate_deg: float | None = None, free: list[str] | None = None, fix: dict[str, float] | None = None
+         ) -> TrimProblem:
+    """The trim problem of :func:`trim` (same arguments), checked: a :class:`TrimError` for a mistake."""
+    spec = plant.built.aircraft.trim
+    vt = spec.vt if vt is None else vt
+    h = spec.h if h is None else h
+    _check_finite(vt, h, gamma_deg, turn_rate_deg)
+    gamma = math.radians(spec.gamma if gamma_deg is None else gamma_deg)
+    psidot = math.radians(spec.turn_rate if turn_rate_deg is None else turn_rate_deg)
+    fix_given = dict(fix or {})
+    free_names = _free_names(plant, free, fix_given)
+    # the file's fixed values, then the request's (which win, under whichever spelling)
+    fixed: dict[Variable, float] = {}
+    for source in (spec.fix, fix_given):
+        for n, val in source.items():
+            var = resolve(plant, n)
+            fixed.pop(var, None)
+            fixed[var] = val
+    for var, val in fixed.items():
+        if var.kind == "u" and not (plant.u_min[var.index] <= val <= plant.u_max[var.index]):
+            raise TrimError(f"fixed {var.name} = {val:g} is outside its limits"
+                            f" [{plant.u_min[var.index]:g}, {plant.u_max[var.index]:g}]")
+        if not math.isfinite(val):
+            raise TrimError(f"fixed {var.name} must be finite, got {val}")
+    x0, u0 = plant.default_x(), plant.default_u()
+    x0[State.VT], x0[State.H] = vt, h
+    for var, val in fixed.items():
+        if var.kind == "gamma":
+            gamma = math.radians(val)
+        else:
+            (x0 if var.kind == "x" else u0)[var.index] = val
+    held = list(plant.built.trim_exprs)
+    variables = []
+    for n in free_names:
+        var = resolve(plant, n)
+        if var.kind == "x" and var.name in held:
+            raise HeldNameError(n)
+        variables.append(var)
+    return TrimProblem(plant, x0, u0, gamma, psidot, variables, held)
 
 
 def trim(plant: Plant, vt: float | None = None, h: float | None = None, gamma_deg: float | None = None,
@@ -54,145 +298,28 @@ def trim(plant: Plant, vt: float | None = None, h: float | None = None, gamma_de
     """Trim ``plant`` at vt [ft/s], h [ft], flight-path angle [deg], turn rate [deg/s].
 
     ``free`` lists states/controls (and optionally ``gamma``) the solver may change
-    (default: alpha beta phi theta p q r and every control); ``fix`` sets values
-    (state units; controls in their units) for everything else.  Unknown names raise
-    :class:`KeyError`.
+    (default: the file's ``trim.free``, else alpha beta phi theta p q r and every control);
+    ``fix`` sets values (state units; controls in their units; gamma in deg) for everything
+    else.  A request that cannot be posed raises a :class:`TrimError` (:class:`UnknownNameError`,
+    :class:`HeldNameError`, :class:`ConflictError`, or a bad condition); a trim that does not
+    converge is returned with ``converged`` false (see :meth:`TrimResult.require_converged`).
     """
-    spec = plant.built.aircraft.trim
-    vt = spec.vt if vt is None else vt
-    h = spec.h if h is None else h
-    gamma = math.radians(spec.gamma if gamma_deg is None else gamma_deg)
-    psidot = math.radians(spec.turn_rate if turn_rate_deg is None else turn_rate_deg)
-    for name, v in (("vt", vt), ("h", h), ("gamma", gamma_deg), ("turn_rate", turn_rate_deg)):
-        if v is not None and not math.isfinite(v):
-            raise TrimError(f"{name} must be finite, got {v}")
-    if gamma_deg is not None and abs(gamma_deg) >= 90:
-        raise TrimError(f"gamma must be strictly between -90 and 90 deg, got {gamma_deg:g}")
-    fix_given = dict(fix or {})
-    fix = {**spec.fix, **fix_given}
-    if free is None:
-        free = list(spec.free) if spec.free is not None else list(DEFAULT_FREE) + plant.control_names
-        # a name fixed on request leaves the default free set
-        fixed = {plant.control_names[plant.index(n)[1]] if plant.index(n)[0] == "u" else n
-                 for n in fix_given if n != "gamma"}
-        free = [n for n in free if n not in fixed and n not in fix_given]
-    else:
-        both = sorted(set(free) & set(fix_given))
-        if both:
-            raise TrimError(f"{', '.join(both)}: both free and fixed")
-    for n, v in fix.items():
-        if n == "gamma":
-            continue
-        kind, i = plant.index(n)
-        if kind == "u" and not (plant.u_min[i] <= v <= plant.u_max[i]):
-            raise TrimError(f"fixed {plant.control_names[i]} = {v:g} is outside its limits"
-                            f" [{plant.u_min[i]:g}, {plant.u_max[i]:g}]")
-        if not math.isfinite(v):
-            raise TrimError(f"fixed {n} must be finite, got {v}")
-    x0, u0 = plant.default_x(), plant.default_u()
-    x0[0], x0[11] = vt, h
-    for n, v in fix.items():
-        if n == "gamma":
-            gamma = math.radians(v)
-            continue
-        kind, i = plant.index(n)
-        (x0 if kind == "x" else u0)[i] = v
-    held = list(plant.built.trim_exprs)
-    names = []
-    for n in free:
-        if n == "gamma":
-            names.append(("g", 0, n))
-            continue
-        kind, i = plant.index(n)
-        if kind == "x" and plant.state_names[i] in held:
-            raise KeyError(f"{n} is held at its trim value (P_a = P_c) and cannot be free")
-        names.append((kind, i, plant.state_names[i] if kind == "x" else plant.control_names[i]))
-    free_names = [n for _, _, n in names]
-    held_idx = [plant.state_names.index(n) for n in held]
-    interp = Interpreter(plant.program, [f"trim.{n}" for n in held]) if held else None
-    lo = np.array([plant.u_min[i] if k == "u" else -np.inf for k, i, _ in names])
-    hi = np.array([plant.u_max[i] if k == "u" else np.inf for k, i, _ in names])
-    pqr_free = [n for n in ("p", "q", "r") if n in free_names]
-
-    def assemble(z: np.ndarray):
-        x, u, g = x0.copy(), u0.copy(), gamma
-        for (k, i, _), v in zip(names, z):
-            if k == "x":
-                x[i] = v
-            elif k == "u":
-                u[i] = v
-            else:
-                g = v
-        if interp is not None:
-            vals = interp.run([float(v) for v in np.concatenate([x, u])])
-            for j, v in zip(held_idx, vals):
-                x[j] = v
-        return x, u, g
-
-    def residual(z: np.ndarray) -> np.ndarray:
-        try:
-            return _residual(z)
-        except (ZeroDivisionError, ValueError, OverflowError):
-            return np.full(8 + len(pqr_free), np.nan)
-
-    def _residual(z: np.ndarray) -> np.ndarray:
-        x, u, g = assemble(z)
-        xd = plant.deriv(x, u)
-        vt_, al, be, ph, th = x[0], x[1], x[2], x[3], x[4]
-        a = math.cos(al) * math.cos(be)
-        b = math.sin(ph) * math.sin(be) + math.cos(ph) * math.sin(al) * math.cos(be)
-        sg = math.sin(g)
-        roc = math.tan(th) - (a * b + sg * math.sqrt(max(a * a - sg * sg + b * b, 0.0))) / (a * a - sg * sg)
-        G = psidot * vt_ / G0
-        turn = math.sin(ph) - G * math.cos(be) * (math.sin(al) * math.tan(th) + math.cos(al) * math.cos(ph))
-        eqs = [xd[0], xd[1], xd[2], xd[6], xd[7], xd[8], roc, turn]
-        kin = {"p": x[6] + psidot * math.sin(th), "q": x[7] - psidot * math.cos(th) * math.sin(ph),
-               "r": x[8] - psidot * math.cos(th) * math.cos(ph)}
-        eqs += [kin[n] for n in pqr_free]
-        return np.array(eqs)
-
-    eq_names = list(EQUATIONS) + [f"{n}_kinematics" for n in pqr_free]
-    z = np.array([(x0[i] if k == "x" else (u0[i] if k == "u" else gamma)) for k, i, _ in names], dtype=float)
-    z = np.clip(z, lo, hi)
-    F = residual(z)
-    it = 0
-    converged = False
-    step = np.full_like(z, np.inf)
-    while it < max_iter and np.all(np.isfinite(F)):
-        it += 1
-        J = np.empty((len(F), len(z)))
-        for j in range(len(z)):
-            d = 1e-6 * max(1.0, abs(z[j]))
-            zp, zm = z.copy(), z.copy()
-            zp[j] += d
-            zm[j] -= d
-            J[:, j] = (residual(zp) - residual(zm)) / (2 * d)
-        if not np.all(np.isfinite(J)):
-            break
-        step = -np.linalg.lstsq(J, F, rcond=None)[0]
-        # backtracking keeps Newton from wandering off when far from the solution
-        lam, n0 = 1.0, np.linalg.norm(F)
-        while True:
-            zn = np.clip(z + lam * step, lo, hi)
-            Fn = residual(zn)
-            if np.all(np.isfinite(Fn)) and (np.linalg.norm(Fn) <= n0 or lam < 1e-3):
-                break
-            lam *= 0.5
-        step = zn - z
-        z, F = zn, Fn
-        if np.max(np.abs(F)) < tol and np.max(np.abs(step)) < tol:
-            converged = True
-            break
-    x, u, g = assemble(z)
-    at_limit = [n for (k, i, n), v, l_, h_ in zip(names, z, lo, hi) if k == "u" and (v <= l_ or v >= h_)]
-    res = {n: float(v) for n, v in zip(eq_names, F)}
-    if converged:
+    prob = pose(plant, vt, h, gamma_deg, turn_rate_deg, free, fix)
+    lo, hi = prob.bounds()
+    sol = newton.solve(prob.residual, prob.start(), lo, hi, residual_tol=tol, step_tol=tol, max_iter=max_iter)
+    x, u, g = prob.assemble(sol.z)
+    F, it = sol.residual, sol.iterations
+    at_limit = [v.name for v, val, l_, h_ in zip(prob.variables, sol.z, lo, hi)
+                if v.kind == "u" and (val <= l_ or val >= h_)]
+    res = {n: float(v) for n, v in zip(prob.equation_names, F)}
+    if sol.converged:
         msg = "CONVERGENCE CRITERIA SATISFIED"
     else:
-        msg = (f"trim did not converge in {it} iterations: max |equation| = {np.max(np.abs(F)):.3e},"
-               f" last max |step| = {np.max(np.abs(step)):.3e}")
-        if not np.all(np.isfinite(F)) or it < max_iter:
+        if sol.status == "non_finite":
             msg = f"trim failed after {it} iterations: the equations became non-finite (nan/inf) at this condition"
+        else:
+            msg = (f"trim did not converge in {it} iterations: max |equation| = {np.max(np.abs(F)):.3e},"
+                   f" last max |step| = {np.max(np.abs(sol.step)):.3e}")
         if at_limit:
             msg += f"; at a control limit: {', '.join(at_limit)}"
-    return TrimResult(x, u, converged, it, res, free_names, g, psidot, msg, at_limit)
+    return TrimResult(x, u, sol.converged, it, res, prob.names, g, prob.psidot, msg, at_limit)

@@ -1,0 +1,115 @@
+"""Commands that fly a model: ``trim``, ``linearize``, ``sim``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from acdef.cli.options import emit, integers, load_plant, run_trim, trim_obj, trim_text
+from acdef.dynamics import inputs
+from acdef.dynamics.plant import Plant
+from acdef.errors import UsageError
+
+
+def cmd_trim(args: argparse.Namespace) -> int:
+    pl = load_plant(args)
+    res = run_trim(pl, args)
+    emit(args, trim_obj(pl, res), trim_text(pl, res))
+    if not res.converged:
+        print(f"acdef: error: {res.message}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def cmd_linearize(args: argparse.Namespace) -> int:
+    from acdef.dynamics.linearize import linearize, partitions
+
+    pl = load_plant(args)
+    res = run_trim(pl, args).require_converged()
+    full = linearize(pl, res.x, res.u)
+    parts = partitions(pl, full)
+    which = ["lon"] if args.lon else (["lat"] if args.lat else ["lon", "lat"])
+    obj: dict[str, Any] = {"aircraft": pl.name, "trim": trim_obj(pl, res)}
+    text = [trim_text(pl, res)]
+    for w in which:
+        lm = parts[w]
+        obj[w] = {"states": lm.states, "controls": lm.controls, "outputs": lm.outputs, "A": lm.A, "B": lm.B,
+                  "C": lm.C, "D": lm.D, "modes": lm.modes()}
+        text.append(f"\n{'longitudinal' if w == 'lon' else 'lateral-directional'}: states {' '.join(lm.states)};"
+                    f" controls {' '.join(lm.controls)}")
+        for name, M, cols in (("A", lm.A, lm.states), ("B", lm.B, lm.controls)):
+            text.append(f"{name} = " + " ".join(f"{c:>12}" for c in cols))
+            text += [f"  {r:<8}" + " ".join(f"{v:12.5g}" for v in row) for r, row in zip(lm.states, M)]
+        text.append("modes:")
+        for md in lm.modes():
+            if md["kind"] == "oscillatory":
+                text.append(f"  {md['real']:.5g} +- {md['imag']:.5g}j  wn {md['wn']:.4g} rad/s  zeta {md['zeta']:.4g}")
+            else:
+                tc = md["time_constant"]
+                text.append(f"  {md['real']:.5g}  time constant {tc:.4g} s" if tc else f"  {md['real']:.5g}")
+    if not (args.lon or args.lat):
+        obj["full"] = {"states": full.states, "controls": full.controls, "A": full.A, "B": full.B}
+    emit(args, obj, "\n".join(text))
+    return 0
+
+
+def _input_spec(args: argparse.Namespace) -> inputs.InputSpec:
+    """The --doublet / --step / --pulse / --input choice (at most one: argparse enforces it)."""
+    pattern = integers(args.pattern, "--pattern", (1, 1))
+    for kind in ("doublet", "step", "pulse"):
+        if getattr(args, kind):
+            return inputs.InputSpec(kind, getattr(args, kind), args.amplitude, args.width, pattern, args.delay)
+    return inputs.InputSpec("file", path=args.input) if args.input else inputs.InputSpec("hold")
+
+
+def cmd_sim(args: argparse.Namespace) -> int:
+    from acdef.dynamics.simulate import simulate
+    from acdef.io.atomic import atomic_write
+    from acdef.io.csvout import write_csv
+    from acdef.io.plot import plot_bytes, plot_formats
+
+    pl = load_plant(args)
+    for opt in ("out", "plot"):
+        p = getattr(args, opt)
+        if p and not Path(p).resolve().parent.is_dir():
+            raise UsageError(f"--{opt}: directory of '{p}' does not exist")
+    fmt = Path(args.plot).suffix.lstrip(".").lower()
+    if args.plot and fmt not in plot_formats():
+        raise UsageError(f"--plot: cannot write '.{fmt}' files (use one of {', '.join(sorted(plot_formats()))})")
+    spec = _input_spec(args)
+    res = run_trim(pl, args).require_converged("cannot start from trim: ")
+    t, U = inputs.control_history(spec, res.u, pl.control_names, pl.control_symbols, args.dt, args.duration)
+    traj = simulate(pl, res.x, t, U, args.method, deriv=_backend(pl, args.backend))
+    if not np.all(np.isfinite(traj.x)):
+        print("acdef: warning: the simulation produced non-finite states", file=sys.stderr)
+    image = None
+    if args.plot:
+        unit = pl.control_units[pl.index(spec.control)[1]] if spec.control else ""
+        image = plot_bytes(traj, fmt, f"{pl.name}: {spec.describe(unit)}")
+    if args.out:
+        write_csv(traj, args.out)
+    if image is not None:
+        atomic_write(args.plot, image)
+    final = dict(zip(pl.state_names, traj.x[-1].tolist()))
+    obj = {"aircraft": pl.name, "rows": len(t), "method": args.method, "out": args.out, "plot": args.plot,
+           "trim": trim_obj(pl, res), "final_state": final}
+    emit(args, obj, f"{pl.name}: {len(t)} samples, {args.method}, dt {args.dt:g} s"
+                    + (f" -> {args.out}" if args.out else "") + (f", {args.plot}" if args.plot else ""))
+    return 0
+
+
+def _backend(pl: Plant, name: str) -> Any:
+    """None for the interpreter, else a compiled deriv(x, u) (C falls back to NumPy without a compiler)."""
+    if name == "interp":
+        return None
+    from acdef.backends import backend
+    from acdef.backends.cache import CompileError
+
+    try:
+        return backend(pl, name)
+    except CompileError as exc:
+        raise UsageError(f"--backend {name}: {exc}") from None

@@ -1,0 +1,151 @@
+"""Commands that read a model: ``list``, ``info``, ``validate``, ``eval``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from acdef.cli.options import emit, jsonable, load_plant, num, sets, xu_from_args
+from acdef.compile import build
+from acdef.errors import ModelError
+from acdef.format.yamlio import load_yaml
+
+
+def cmd_list(args: argparse.Namespace) -> int:
+    rows = []
+    for name in build.bundled_names():
+        path = build.bundled_dir() / f"{name}.yaml"
+        try:
+            meta = (yaml.safe_load(path.read_text()) or {}).get("meta", {})
+        except yaml.YAMLError:
+            meta = {}
+        rows.append({"name": name, "title": meta.get("name", ""), "path": str(path)})
+    emit(args, rows, "\n".join(f"{r['name']:<10} {r['title']}" for r in rows))
+    return 0
+
+
+def cmd_info(args: argparse.Namespace) -> int:
+    pl = load_plant(args)
+    ac = pl.built.aircraft
+    info: dict[str, Any] = {
+        "name": ac.meta.name, "description": ac.meta.description, "path": str(pl.path),
+        "states": [{"name": s.name, "units": s.units} for s in pl.built.states],
+        "controls": [{"name": c.name, "symbol": c.symbol, "units": c.units, "min": c.min, "max": c.max,
+                      "trim_guess": c.trim_guess} for c in ac.controls],
+        "tables": [{"name": t.name, "shape": list(t.values.shape), "extrapolate": t.extrapolate,
+                    "source": t.source} for t in pl.program.tables],
+        "engines": [{"name": e.name, "file": str(pl.built.engine_files.get(e.name, e.file)), "scale": e.scale,
+                     "throttle": e.throttle, "state": e.state} for e in ac.engines],
+        "geometry": ac.geometry.model_dump(), "mass": ac.mass.model_dump(),
+        "references": [r.model_dump() for r in ac.meta.references],
+        "trim": ac.trim.model_dump(),
+        "checks": len(ac.checks), "ir_nodes": len(pl.program.nodes),
+    }
+    lines = [f"{ac.meta.name}  ({pl.path})", ac.meta.description, "", "states:"]
+    lines += [f"  {i:2d} {s['name']:<12} {s['units']}" for i, s in enumerate(info["states"])]
+    lines += ["controls:"]
+    w = max(12, *(len(c["name"]) + 1 for c in info["controls"]))
+    lines += [f"  {i:2d} {c['name']:<{w}} {c['symbol']:<5} {c['units']:<4} [{c['min']:g}, {c['max']:g}]"
+              for i, c in enumerate(info["controls"])]
+    lines += [f"tables: {len(info['tables'])}   engines: {', '.join(e['name'] for e in info['engines']) or 'none'}"
+              f"   checks: {info['checks']}   IR nodes: {info['ir_nodes']}", "references:"]
+    lines += [f"  [{r['id']}] {r['citation']}" for r in info["references"]]
+    emit(args, info, "\n".join(lines))
+    return 0
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    from acdef.dynamics.checkcases import run_checks
+
+    set_values = sets(args.set)
+    report: list[dict[str, Any]] = []
+    failed = False
+    for f in args.files:
+        entry: dict[str, Any] = {"file": f, "errors": [], "checks": []}
+        report.append(entry)
+        try:
+            path = Path(f)
+            data = load_yaml(path).data if path.is_file() else None
+            if isinstance(data, dict) and data.get("kind") == "engine":
+                issues = build.validate_engine_file(path)
+                if issues:
+                    raise ModelError(issues)
+                if not args.json:
+                    print(f"{f}: ok (engine file)")
+                continue
+            b = build.load(f, set_values)
+            results, issues = run_checks(b)
+            if issues:
+                raise ModelError(issues)
+        except ModelError as exc:
+            failed = True
+            entry["errors"] = [str(i) for i in exc.issues]
+            if not args.json:
+                for i in exc.issues:
+                    print(i, file=sys.stderr)
+                n = len(exc.issues)
+                print(f"{f}: {n} error{'s' if n != 1 else ''}", file=sys.stderr)
+            continue
+        except (OSError, yaml.YAMLError) as exc:
+            failed = True
+            entry["errors"] = [f"{f}:0:0: {exc}"]
+            if not args.json:
+                print(entry["errors"][0], file=sys.stderr)
+            continue
+        npass = sum(r.passed for r in results)
+        for r in results:
+            worst, err = r.worst()
+            entry["checks"].append({"name": r.name, "passed": r.passed, "max_error": err, "worst_output": worst,
+                                    "errors": r.errors, "actual": r.actual, "expected": r.expected,
+                                    "tolerance": r.tolerance})
+            if not args.json:
+                status = "PASS" if r.passed else "FAIL"
+                detail = "" if r.passed else "  " + ", ".join(
+                    f"{k}: got {r.actual[k]:.10g}, expected {r.expected[k]:.10g} (|err| {r.errors[k]:.3g} >"
+                    f" tol {r.tolerance[k]:.3g})" for k in r.errors if r.errors[k] > r.tolerance[k])
+                print(f"  {status} {r.name}: max |error| {err:.3g} ({worst}){detail}")
+        if npass != len(results):
+            failed = True
+        if not args.json:
+            print(f"{f}: valid; checks {npass}/{len(results)} passed")
+    if args.json:
+        print(json.dumps(report, indent=2, default=jsonable))
+    return 1 if failed else 0
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    pl = load_plant(args)
+    x, u = xu_from_args(pl, args)
+    for c, v in zip(pl.built.controls, u):
+        if not (c.min <= v <= c.max):
+            print(f"acdef: warning: {c.name} = {v:g} is outside its limits [{c.min:g}, {c.max:g}]"
+                  " (eval does not saturate)", file=sys.stderr)
+    out = pl.evaluate(x, u)
+    xdot = [num(out[f"xdot.{s}"]) for s in pl.state_names]
+    coeffs = {k: num(out[k]) for k in ("CX", "CY", "CZ", "Cl", "Cm", "Cn")}
+    thrust = {"total": num(out["thrust"])} | {e.name: num(out[f"thrust_{e.name}"]) for e in
+                                               pl.built.aircraft.engines}
+    skip = {"CX", "CY", "CZ", "Cl", "Cm", "Cn", "thrust"}
+    outputs = {k: num(v) for k, v in out.items() if not k.startswith(("xdot.", "trim.")) and k not in skip
+               and np.ndim(v) == 0}
+    obj = {"aircraft": pl.name, "states": dict(zip(pl.state_names, x.tolist())),
+           "controls": dict(zip(pl.control_names, u.tolist())), "xdot": xdot, "coefficients": coeffs,
+           "thrust": thrust, "outputs": outputs}
+
+    def g(v: float | None, spec: str = ".6g") -> str:
+        return "nan" if v is None else format(v, spec)
+
+    lines = ["xdot:"] + [f"  {n:<10} {g(v, '.10g')}" for n, v in zip(pl.state_names, xdot)]
+    lines += ["coefficients: " + "  ".join(f"{k}={g(v)}" for k, v in coeffs.items()),
+              f"thrust: {g(thrust['total'])} lb",
+              "outputs: " + "  ".join(f"{k}={g(outputs[k])}" for k in ("mach", "qbar", "ax", "ay", "az", "nz"))]
+    if any(v is None for v in xdot):
+        print("acdef: warning: some derivatives are not finite (nan/inf; JSON null) at this state", file=sys.stderr)
+    emit(args, obj, "\n".join(lines))
+    return 0
