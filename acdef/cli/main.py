@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import re
 import sys
+from collections.abc import Callable
 from typing import NoReturn
 
 from acdef import __version__
@@ -42,7 +43,7 @@ class _Parser(argparse.ArgumentParser):
 AIRCRAFT_HELP = "bundled name (f16) or YAML path"
 
 
-def _command(sub: argparse._SubParsersAction[_Parser], name: str, func: object, help: str,
+def _command(sub: argparse._SubParsersAction[_Parser], name: str, func: Callable[[argparse.Namespace], int], help: str,
              parents: list[_Parser], aircraft: bool = True) -> _Parser:
     """A sub-command calling ``func(args)``, with the ``aircraft`` argument unless told otherwise."""
     p = sub.add_parser(name, parents=parents, help=help)

@@ -152,9 +152,9 @@ class TrimProblem:
     psidot: float
     variables: list[Variable]
     held: list[str]  # states set by their trim rule
-    _held_eval: Interpreter | None = None
-    _held_idx: list[int] = field(default_factory=list)
-    _rates: list[tuple[str, State]] = field(default_factory=list)
+    _held_eval: Interpreter | None = field(default=None, init=False, repr=False)
+    _held_idx: list[int] = field(default_factory=list, init=False, repr=False)
+    _rates: list[tuple[str, State]] = field(default_factory=list, init=False, repr=False)
 
     def __post_init__(self) -> None:
         self._rates = [(n, s) for n, s in RATES if n in self.names]
