@@ -482,7 +482,7 @@ def cmd_import_daveml(args) -> int:
     sets = _sets(args.set)
     if sets and res.aircraft is not None:
         try:
-            build._apply_sets(res.aircraft, sets)
+            build.apply_sets(res.aircraft, sets)
         except (KeyError, IndexError, TypeError) as exc:
             raise UsageError(f"--set {exc.args[0] if exc.args else ''}: no such key in the imported model") from None
     t1 = time.perf_counter()

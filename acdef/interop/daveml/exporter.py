@@ -34,15 +34,16 @@ import datetime as _dt
 import json
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from acdef.compile import build, eom
 from acdef.compile.expr import parse
+from acdef.compile.record import EngineRecord, Expression, PolynomialRecord, ScopeRecord
 from acdef.errors import Issue, ModelError
-from acdef.format.model import Engine, Polynomial
-from acdef.format.yamlio import load_yaml
+from acdef.format.model import VariableDef
 from acdef.interop.daveml import mathml as M
 from acdef.interop.daveml.importer import MARK
 from acdef.interop.daveml.mathml import XNode, apply, ci, cn, el, fmt
@@ -51,7 +52,6 @@ from acdef.ir import Program
 DAVEML_NS = "http://daveml.org/2010/DAVEML"
 DOCTYPE = ('<!DOCTYPE DAVEfunc PUBLIC "-//AIAA//DTD for Flight Dynamic Models - Functions 2.0//EN"\n'
            '          "http://www.daveml.org/DTDs/2p0/DAVEfunc.dtd">')
-_MONO = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\^\s*(\d+))?\s*$")
 
 STATE_NAMES = {"vt": ("trueAirspeed", "ft_s"), "alpha": ("angleOfAttack", "rad"), "beta": ("angleOfSideslip", "rad"),
                "phi": ("eulerAngle_Roll", "rad"), "theta": ("eulerAngle_Pitch", "rad"),
@@ -81,8 +81,17 @@ _IR_OP = {"add": "plus", "sub": "minus", "mul": "times", "div": "divide", "pow":
           "atan": "arctan", "floor": "floor", "ceil": "ceiling"}
 
 
+_NameFn = Callable[[str], XNode]
+_CallFn = Callable[[str, list[XNode], list[ast.expr]], XNode]
+
+
 def _units(u: str) -> str:
     return _UNITS.get(u.strip(), u.strip() or "nd")
+
+
+def _bound(upto: float | None) -> float:
+    assert upto is not None  # every piece but the last has one (checked by the front end)
+    return upto
 
 
 @dataclass
@@ -91,7 +100,7 @@ class VDef:
     name: str
     units: str
     description: str = ""
-    marker: dict | None = None
+    marker: dict[str, Any] | None = None
     calc: XNode | None = None
     initial: float | None = None
     is_input: bool = False
@@ -103,18 +112,9 @@ class VDef:
     deps: set[str] = field(default_factory=set)
 
 
-class _Scope:
-    def __init__(self, key: str, prefix: str, spec, constants: dict[str, float], locals_: dict[str, str]):
-        self.key, self.prefix, self.spec = key, prefix, spec
-        self.constants = constants
-        self.locals = locals_
-        self.vars = dict(spec.variables)
-        self.coeffs = dict(getattr(spec, "coefficients", {}))
-        self.tables = dict(spec.tables)
-        self.polys = dict(spec.polynomials)
-
-
 class Exporter:
+    """Writes one built aircraft as a DAVEfunc, from the names and expressions the front end resolved."""
+
     def __init__(self, built: build.Built):
         self.built = built
         self.ac = built.aircraft
@@ -125,18 +125,15 @@ class Exporter:
         self.bpdefs: list[XNode] = []
         self.gtdefs: list[XNode] = []
         self.functions: list[XNode] = []
-        self.calls: dict[tuple, str] = {}
-        self.args: dict[tuple, str] = {}
-        self.gt_ids: dict[tuple, str] = {}
-        self.bp_ids: dict[tuple, str] = {}
+        self.calls: dict[tuple[str, str, tuple[str, ...]], str] = {}
+        self.args: dict[tuple[str, str], str] = {}
+        self.gt_ids: dict[tuple[str, str], str] = {}
+        self.bp_ids: dict[tuple[str, str] | tuple[str, str, int], str] = {}
         self.tdata = {t.name: t for t in self.prog.tables}
         self.date = _dt.date.today().isoformat()
         self.controls = {c.name: c for c in self.ac.controls}
         self.ctrl_of = {c.name: c.name for c in self.ac.controls} | {c.symbol: c.name for c in self.ac.controls}
-        self.engines: list[tuple[Any, Engine, Path]] = []
-        for e in self.ac.engines:
-            path = built.engine_files[e.name]
-            self.engines.append((e, Engine.model_validate(load_yaml(path).data), path))
+        self.engines: list[EngineRecord] = built.engines
         self.overridden = self._check_overrides()
         self.refs = self._references()
         self._derived_ir()
@@ -149,12 +146,12 @@ class Exporter:
         self.ids.add(c)
         return c
 
-    def _references(self) -> dict[str, dict]:
-        refs: dict[str, dict] = {}
+    def _references(self) -> dict[str, dict[str, Any]]:
+        refs: dict[str, dict[str, Any]] = {}
         for r in self.ac.meta.references:
             refs[r.id] = r.model_dump(exclude_none=True)
-        for e, spec, _ in self.engines:
-            for r in spec.meta.references:
+        for er in self.engines:
+            for r in er.spec.meta.references:
                 if r.id not in refs:
                     refs[r.id] = r.model_dump(exclude_none=True)
         # reference XML ids must not clash with any varID: reserve every name the model may use first
@@ -186,7 +183,7 @@ class Exporter:
         env = {s.name: p.input(s.name) for s in self.built.states}
         self.dprog = p
         self.dnodes = eom.derived_quantities(p, env, self.ac, {})
-        self.dstop = {}
+        self.dstop: dict[int, str] = {}
         for n, i in self.dnodes.items():
             if p.nodes[i].kind != "const" and n in IR_BUILTINS:
                 self.dstop.setdefault(i, n)
@@ -245,8 +242,8 @@ class Exporter:
             self.ids.add(name)
             deps = set()
             if name == "thrust":
-                parts = [ci(self.builtin(f"thrust_{e.name}")) for e, _, _ in self.engines]
-                deps = {f"thrust_{e.name}" for e, _, _ in self.engines}
+                parts = [ci(self.builtin(f"thrust_{er.ref.name}")) for er in self.engines]
+                deps = {f"thrust_{er.ref.name}" for er in self.engines}
                 calc = cn(0.0) if not parts else (parts[0] if len(parts) == 1 else apply("plus", *parts))
                 if len(parts) > 2:  # left-nested as Program.sum
                     acc = parts[0]
@@ -256,7 +253,7 @@ class Exporter:
                 return self.add(VDef(name, "thrustBodyForce_X", "lbf", "total thrust along +x body",
                                      {"role": "builtin", "name": name}, calc=calc, is_output=True, std=True,
                                      deps=deps))
-            e = next(e for e, _, _ in self.engines if f"thrust_{e.name}" == name)
+            e = next(er.ref for er in self.engines if f"thrust_{er.ref.name}" == name)
             tid = f"{e.name}.thrust"
             return self.add(VDef(name, name, "lbf", f"thrust of engine {e.name} times its scale {e.scale:g}",
                                  {"role": "builtin", "name": name}, calc=apply("times", ci(tid), cn(e.scale)),
@@ -285,7 +282,7 @@ class Exporter:
         return apply(_IR_OP[n.op], *args)
 
     # -- expressions --
-    def resolver(self, sc: _Scope, deps: set[str]):
+    def resolver(self, sc: ScopeRecord, deps: set[str]) -> tuple[_NameFn, _CallFn]:
         def name(n: str) -> XNode:
             vid = self.resolve(sc, n)
             deps.add(vid)
@@ -294,48 +291,42 @@ class Exporter:
         def call(f: str, args: list[XNode], asts: list[ast.expr]) -> XNode:
             if f in sc.tables:
                 return ci(self.table_call(sc, f, args, asts, deps))
-            if f in sc.polys:
-                return self.polynomial(sc.polys[f], args)
+            if f in sc.polynomials:
+                return self.polynomial(sc.polynomials[f], args)
             raise M.MathMLError(f"unknown function '{f}'")
 
         return name, call
 
-    def resolve(self, sc: _Scope, n: str) -> str:
-        if n in sc.locals:
-            return sc.locals[n]
-        if n in sc.constants or n in sc.vars or n in sc.coeffs:
-            return sc.prefix + n
-        if n in STATE_NAMES or any(s.name == n for s in self.built.states):
-            return n
-        if n in self.ctrl_of:
-            return self.ctrl_of[n]
-        return self.builtin(n)
+    def resolve(self, sc: ScopeRecord, n: str) -> str:
+        """varID of a name as the front end resolved it (built-ins are defined on first use)."""
+        ref = sc.names[n]
+        if ref.kind in ("builtin", "body_coefficient"):
+            return self.builtin(ref.target)
+        return ref.target
 
-    def expr(self, sc: _Scope, text: str, deps: set[str]) -> XNode:
+    def expr(self, sc: ScopeRecord, text: str, deps: set[str]) -> XNode:
         name, call = self.resolver(sc, deps)
         return M.from_ast(parse(text), name, call)
 
-    def polynomial(self, pl: Polynomial, args: list[XNode]) -> XNode:
+    @staticmethod
+    def polynomial(pl: PolynomialRecord, args: list[XNode]) -> XNode:
         env = dict(zip(pl.variables, args))
         pieces = []
         for piece in pl.pieces:
             terms = []
-            for mono, coef in piece.terms.items():
-                factors = [cn(coef)]
-                if mono.strip() != "1":
-                    for fac in mono.split("*"):
-                        m = _MONO.match(fac)
-                        factors += [copy.deepcopy(env[m.group(1)]) for _ in range(int(m.group(2) or 1))]
+            for t in piece.terms:
+                factors = [cn(t.coef)] + [copy.deepcopy(env[v]) for v in t.factors]
                 terms.append(factors[0] if len(factors) == 1 else apply("times", *factors))
             s = cn(0.0) if not terms else (terms[0] if len(terms) == 1 else apply("plus", *terms))
             pieces.append((piece.upto, s))
         if len(pieces) == 1:
             return pieces[0][1]
+        assert pl.piecewise_on is not None  # the front end checked it
         sel = env[pl.piecewise_on]
-        pairs = [(node, apply("leq", copy.deepcopy(sel), cn(upto))) for upto, node in pieces[:-1]]
+        pairs = [(node, apply("leq", copy.deepcopy(sel), cn(_bound(upto)))) for upto, node in pieces[:-1]]
         return el("apply", M.piecewise(pairs, pieces[-1][1]))
 
-    def table_call(self, sc: _Scope, tname: str, args: list[XNode], asts: list[ast.expr], deps: set[str]) -> str:
+    def table_call(self, sc: ScopeRecord, tname: str, args: list[XNode], asts: list[ast.expr], deps: set[str]) -> str:
         t = sc.tables[tname]
         arg_ids = []
         for k, (a, a_ast) in enumerate(zip(args, asts)):
@@ -382,7 +373,7 @@ class Exporter:
         deps.add(out)
         return out
 
-    def gridded(self, sc: _Scope, tname: str) -> str:
+    def gridded(self, sc: ScopeRecord, tname: str) -> str:
         key = (sc.key, tname)
         if key in self.gt_ids:
             return self.gt_ids[key]
@@ -392,6 +383,7 @@ class Exporter:
         self.gt_ids[key] = gid
         bprefs = []
         for k, (ax, bp) in enumerate(zip(t.axes, td.breakpoints)):
+            bkey: tuple[str, str] | tuple[str, str, int]
             if isinstance(ax.breakpoints, str):
                 bkey = (sc.key, ax.breakpoints)
                 want = f"{sc.prefix}{ax.breakpoints}"
@@ -427,7 +419,7 @@ class Exporter:
                   el("creationDate", date=self.date), el("documentRef", refID=self.ref_xml.get(source, source)))
 
     @staticmethod
-    def vmark(sc: _Scope, vid: str) -> dict:
+    def vmark(sc: ScopeRecord, vid: str) -> dict[str, Any]:
         m = {"role": "variable", "name": vid.split(".")[-1]}
         if sc.prefix:
             m["engine"] = sc.key
@@ -436,12 +428,13 @@ class Exporter:
     # -- the model --
     def run(self) -> XNode:
         ac = self.ac
-        for s in self.built.states[:12]:
-            aiaa, units = STATE_NAMES[s.name]
-            self.ids.add(s.name)
-            self.add(VDef(s.name, aiaa, units, s.description or f"state {s.name}",
-                          {"role": "state", "name": s.name}, is_input=True, is_state=True, std=True))
-        for e, spec, _ in self.engines:
+        for st in self.built.states[:12]:
+            aiaa, units = STATE_NAMES[st.name]
+            self.ids.add(st.name)
+            self.add(VDef(st.name, aiaa, units, st.description or f"state {st.name}",
+                          {"role": "state", "name": st.name}, is_input=True, is_state=True, std=True))
+        for er in self.engines:
+            e = er.ref
             self.ids.add(e.state)
             self.add(VDef(e.state, e.state, "pct", f"power level of engine {e.name}, percent",
                           {"role": "engine-state", "name": e.state, "engine": e.name}, is_input=True, is_state=True))
@@ -459,88 +452,75 @@ class Exporter:
             self.add(VDef(c.name, SURFACES.get(c.name, c.name), _units(c.units), desc, mk, is_input=True,
                           std=c.name in SURFACES))
         self.builtin("xcg")
-        for k in GEOMETRY:
-            self.builtin(k)
-        for k in MASS:
-            self.builtin(k)
+        for g in GEOMETRY:
+            self.builtin(g)
+        for m in MASS:
+            self.builtin(m)
         # the aircraft's own names
-        consts = {n: v for blk in ac.constants for n, v in blk.values.items()}
-        sc = _Scope("", "", ac, consts, {})
+        sc = self.built.scope
         for k, blk in enumerate(ac.constants):
             for n, v in blk.values.items():
                 self.ids.add(n)
                 self.add(VDef(n, n, blk.units.get(n, "nd"), blk.description,
                               {"role": "constant", "name": n, "source": blk.source, "block": k,
                                "block_description": blk.description}, initial=v, source=blk.source))
-        for e, spec, _ in self.engines:
-            self.engine(e, spec)
-        for n, d in ac.variables.items():
-            self.ids.add(n)
-        for n in ac.coefficients:
-            self.ids.add(n)
-        for n in ac.outputs:
-            self.ids.add(n)
-        for n, d in ac.variables.items():
-            text = d if isinstance(d, str) else d.expr
-            deps: set[str] = set()
-            node = self.expr(sc, text, deps)
-            units = "" if isinstance(d, str) else d.units
-            desc = "" if isinstance(d, str) else d.description
-            self.add(VDef(n, n, _units(units), desc or f"acdef variable {n}", {"role": "variable", "name": n},
-                          calc=node, deps=deps))
-        for n, text in ac.coefficients.items():
-            deps = set()
-            node = self.expr(sc, text, deps)
-            self.add(VDef(n, COEF_NAMES[n], "nd", f"coefficient {n}", {"role": "coef", "name": n}, calc=node,
-                          deps=deps, is_output=True, std=n not in ("CA", "CN")))
-        for n, text in ac.outputs.items():
-            deps = set()
-            node = self.expr(sc, text, deps)
-            self.add(VDef(n, n, "nd", f"acdef output {n}", {"role": "output", "name": n}, calc=node, deps=deps,
-                          is_output=True))
+        for er in self.engines:
+            self.engine(er)
+        self.ids.update(sc.variables)
+        self.ids.update(sc.coefficients)
+        self.ids.update(self.built.outputs)
+        for n, x in sc.variables.items():
+            self.variable(sc, n, x, f"acdef variable {n}", {"role": "variable", "name": n})
+        for n, x in sc.coefficients.items():
+            self.add(VDef(n, COEF_NAMES[n], "nd", f"coefficient {n}", {"role": "coef", "name": n},
+                          is_output=True, std=n not in ("CA", "CN"), **self.calc(sc, x)))
+        for n, x in self.built.outputs.items():
+            self.add(VDef(n, n, "nd", f"acdef output {n}", {"role": "output", "name": n}, is_output=True,
+                          **self.calc(sc, x)))
         for s in ac.states:
-            deps = set()
-            node = self.expr(sc, s.derivative, deps)
+            calc = self.calc(sc, self.built.derivatives[s.name])
             did = self.new_id(f"{s.name}_dot")
             self.add(VDef(did, did, "nd", f"time derivative of state {s.name}", {"role": "derivative",
-                          "state": s.name}, calc=node, deps=deps, is_deriv=True, is_output=True))
-            if s.trim is not None:
-                deps = set()
-                node = self.expr(sc, s.trim, deps)
+                          "state": s.name}, is_deriv=True, is_output=True, **calc))
+            if s.name in self.built.trims:
+                calc = self.calc(sc, self.built.trims[s.name])
                 tid = self.new_id(f"{s.name}_trim")
                 self.add(VDef(tid, tid, "nd", f"value state {s.name} is held at in trim",
-                              {"role": "trim", "state": s.name}, calc=node, deps=deps, is_output=True))
+                              {"role": "trim", "state": s.name}, is_output=True, **calc))
         for n in ("thrust",):
             if self.engines:
                 self.builtin(n)
         return self.document()
 
-    def engine(self, e, spec: Engine) -> None:
-        pre = f"{e.name}."
-        consts = {n: v for blk in spec.constants for n, v in blk.values.items()}
-        consts.update(e.parameters)
+    def calc(self, sc: ScopeRecord, x: Expression) -> dict[str, Any]:
+        """``calc`` and ``deps`` of a VDef for one compiled expression."""
+        deps: set[str] = set()
+        return {"calc": self.expr(sc, x.text, deps), "deps": deps}
+
+    def variable(self, sc: ScopeRecord, n: str, x: Expression, what: str, marker: dict[str, Any]) -> None:
+        d = sc.spec.variables[n]
+        units, desc = (d.units, d.description) if isinstance(d, VariableDef) else ("", "")
+        vid = sc.prefix + n
+        self.add(VDef(vid, vid, _units(units), desc or what, marker, **self.calc(sc, x)))
+
+    def engine(self, er: EngineRecord) -> None:
+        e, spec, sc = er.ref, er.spec, er.scope
+        pre = sc.prefix
+        consts = sc.constants
         for n in list(consts) + list(spec.variables) + ["command", "power_dot", "thrust"]:
             self.ids.add(pre + n)
-        sc = _Scope(e.name, pre, spec, consts,
-                    {"throttle": self.ctrl_of[e.throttle], "power": e.state, "command": pre + "command"})
         for k, blk in enumerate(spec.constants):
             for n in blk.values:
                 self.add(VDef(pre + n, pre + n, blk.units.get(n, "nd"), blk.description,
                               {"role": "constant", "name": n, "engine": e.name, "source": blk.source, "block": k,
                                "block_description": blk.description}, initial=consts[n], source=blk.source))
-        for n, d in spec.variables.items():
-            text = d if isinstance(d, str) else d.expr
-            deps: set[str] = set()
-            node = self.expr(sc, text, deps)
-            units = "" if isinstance(d, str) else d.units
-            desc = "" if isinstance(d, str) else d.description
-            self.add(VDef(pre + n, pre + n, _units(units), desc or f"variable {n} of engine {e.name}",
-                          {"role": "variable", "name": n, "engine": e.name}, calc=node, deps=deps))
-        for field_, role, units, what in (("command", "engine-command", "pct", "commanded power level"),
-                                          ("power_dot", "engine-power-dot", "pct_s", "power-level derivative"),
-                                          ("thrust", "engine-thrust", "lbf", "thrust before the scale factor")):
-            deps = set()
-            node = self.expr(sc, getattr(spec, field_), deps)
+        for n, x in sc.variables.items():
+            self.variable(sc, n, x, f"variable {n} of engine {e.name}", {"role": "variable", "name": n,
+                                                                           "engine": e.name})
+        for x, role, units, what in ((er.command, "engine-command", "pct", "commanded power level"),
+                                     (er.power_dot, "engine-power-dot", "pct_s", "power-level derivative"),
+                                     (er.thrust, "engine-thrust", "lbf", "thrust before the scale factor")):
+            field_ = str(x.loc[0])
             mk: dict[str, Any] = {"role": role, "engine": e.name}
             if role == "engine-thrust":
                 mk |= {"state": e.state, "throttle": e.throttle, "scale": e.scale, "source": e.source,
@@ -548,8 +528,8 @@ class Exporter:
                        "meta": {"name": spec.meta.name, "description": spec.meta.description,
                                 "notes": spec.meta.notes,
                                 "references": [r.model_dump(exclude_none=True) for r in spec.meta.references]}}
-            self.add(VDef(pre + field_, pre + field_, units, f"engine {e.name}: {what}", mk, calc=node, deps=deps,
-                          is_output=True))
+            self.add(VDef(pre + field_, pre + field_, units, f"engine {e.name}: {what}", mk, is_output=True,
+                          **self.calc(sc, x)))
 
     # -- XML --
     def vnode(self, v: VDef) -> XNode:
@@ -573,7 +553,8 @@ class Exporter:
         return node
 
     def ordered(self) -> list[VDef]:
-        out, state = [], {}
+        out: list[VDef] = []
+        state: dict[str, int] = {}
 
         def visit(vid: str) -> None:
             if state.get(vid) == 2 or vid not in self.vdefs:
@@ -606,7 +587,7 @@ class Exporter:
         if self.warnings:
             text += "\nExport warnings: " + " | ".join(self.warnings)
         h.children.append(el("description", text=text + "\n" + MARK + " " + json.dumps(marker, sort_keys=True)))
-        for rid, r in self.refs.items():
+        for r in self.refs.values():
             m = re.search(r"\b(1[89]\d\d|20\d\d)\b", r["citation"])
             attrs = {"refID": r["xml"], "author": "", "title": " ".join(r["citation"].split()),
                      "date": m.group(1) if m else ""}
@@ -652,13 +633,13 @@ class Exporter:
             outs = []
             tol = chk.tolerance
             for n, want in chk.expected.items():
-                vid = out_ids.get(n)
-                if vid is None:
+                out_id = out_ids.get(n)
+                if out_id is None:
                     self.warnings.append(f"check '{chk.name}': output '{n}' is not part of the exported DAVEfunc"
                                          " (equations-of-motion results are not); left out of the staticShot")
                     continue
                 t = tol.get(n, 1e-6) if isinstance(tol, dict) else tol
-                outs.append(self.signal(self.vdefs[vid], want, t))
+                outs.append(self.signal(self.vdefs[out_id], want, t))
             if not outs:
                 self.warnings.append(f"check '{chk.name}' has no exportable outputs; left out")
                 continue
@@ -679,8 +660,8 @@ class Exporter:
                 out[f"{mk['engine']}.{mk['name']}"] = vid
             elif role == "engine-command":
                 out[f"{mk['engine']}.command"] = vid
-        for e, _, _ in self.engines:
-            out.setdefault(f"thrust_{e.name}", self.builtin(f"thrust_{e.name}"))
+        for er in self.engines:
+            out.setdefault(f"thrust_{er.ref.name}", self.builtin(f"thrust_{er.ref.name}"))
         return out
 
     @staticmethod
@@ -711,7 +692,7 @@ class Exporter:
         return root
 
 
-def export_daveml(aircraft: str | Path, sets: dict | None = None) -> tuple[str, list[str]]:
+def export_daveml(aircraft: str | Path, sets: dict[str, Any] | None = None) -> tuple[str, list[str]]:
     """DAVE-ML 2.0 text of an aircraft (bundled name or YAML path) and the export warnings."""
     built = build.load(aircraft, sets)
     x = Exporter(built)

@@ -1,0 +1,202 @@
+"""Assembles one IR Program from a validated aircraft: inputs, built-ins, engines, coefficients,
+variables, declared states and outputs, then the 6-DOF equations of motion (:mod:`acdef.compile.eom`).
+
+The Program's inputs are the states (12 rigid-body, then engine power levels in percent, then
+declared states), the controls, then any overridden built-ins (check cases).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from pydantic import ValidationError
+
+from acdef.compile import eom
+from acdef.compile.checks import check_aircraft, check_polynomials, check_sources
+from acdef.compile.record import Built, EngineRecord, Expression, Ref, StateInfo
+from acdef.compile.schema_issues import pydantic_issues
+from acdef.compile.scope import Builtins, Scope
+from acdef.errors import Issue, ModelError
+from acdef.format.model import RIGID_BODY_STATES, RIGID_BODY_UNITS, Aircraft, Engine, EngineRef
+from acdef.format.yamlio import Located, load_yaml
+from acdef.ir import Program
+
+
+@dataclass(frozen=True)
+class LoadedEngine:
+    """An engine file read and validated: its model, located document and resolved path."""
+
+    spec: Engine
+    doc: Located
+    path: Path
+
+
+@dataclass(frozen=True)
+class _CompiledEngine:
+    record: EngineRecord
+    thrust: int  # scaled thrust node, lb
+
+
+class Builder:
+    """Builds one Program for an aircraft (and its engines).
+
+    ``engines`` gives engine files already loaded, by include name (they are not read again).
+    """
+
+    def __init__(self, ac: Aircraft, doc: Located, path: Path, overrides: tuple[str, ...] = (),
+                 engines: dict[str, LoadedEngine] | None = None):
+        self.ac = ac
+        self.doc = doc
+        self.path = path
+        self.issues: list[Issue] = []
+        eng_states = [StateInfo(e.state, "percent", f"power level of engine {e.name}") for e in ac.engines]
+        decl = [StateInfo(s.name, s.units, s.description) for s in ac.states]
+        self.states = [StateInfo(n, u) for n, u in zip(RIGID_BODY_STATES, RIGID_BODY_UNITS)] + eng_states + decl
+        self.controls = list(ac.controls)
+        self.overrides = overrides
+        inputs = [s.name for s in self.states] + [c.name for c in self.controls] + list(overrides)
+        self.prog = Program(inputs=inputs)
+        self.builtins = Builtins()
+        self.derived = self.builtins.nodes
+        self.engine_files: dict[str, Path] = {}
+        self.loaded = dict(engines or {})
+
+    def builtin(self, n: str) -> int | None:
+        return self.builtins.get(n)
+
+    def run(self) -> Built:
+        ac, p = self.ac, self.prog
+        check_aircraft(ac, self.doc, self.issues)
+        # inputs and derived quantities (atmosphere, nondimensional rates, mass data)
+        for st in self.states:
+            self.builtins.bind(st.name, p.input(st.name), Ref("state", st.name))
+        for c in self.controls:
+            self.builtins.bind(c.name, p.input(c.name), Ref("control", c.name))
+            self.builtins.bind(c.symbol, p.input(c.name), Ref("control", c.name))
+        over = {n: p.input(n) for n in self.overrides}
+        self.builtins.update(eom.derived_quantities(p, self.derived, ac, over))
+        self.builtins.update(over)
+        scope = Scope(p, self.issues, self.builtins, self.doc, ac, self.path.parent)
+        # engines first: their thrust is visible to the aircraft's expressions
+        thrusts = []
+        trim_exprs: dict[str, int] = {}
+        state_dots: dict[str, int] = {}
+        engines: list[EngineRecord] = []
+        for k, e in enumerate(ac.engines):
+            res = self._engine(k, e)
+            if res is None:
+                continue
+            rec = res.record
+            self.builtins.bind(f"thrust_{e.name}", res.thrust)
+            p.outputs[f"thrust_{e.name}"] = res.thrust
+            p.outputs[f"{e.name}.command"] = rec.command.node
+            thrusts.append(res.thrust)
+            state_dots[e.state] = rec.power_dot.node
+            trim_exprs[e.state] = rec.command.node
+            engines.append(rec)
+        total_thrust = p.sum(*thrusts)
+        self.builtins.bind("thrust", total_thrust)
+        coeffs: dict[str, int | None] = {}
+        for name in scope.coeffs:
+            coeffs[name] = scope.named(name)
+        derivatives: dict[str, Expression | None] = {}
+        trims: dict[str, Expression | None] = {}
+        for k, s in enumerate(ac.states):
+            derivatives[s.name] = scope.expression(s.derivative, ("states", k, "derivative"))
+            if s.trim is not None:
+                trims[s.name] = scope.expression(s.trim, ("states", k, "trim"))
+        extra_outputs = {n: scope.expression(t, ("outputs", n)) for n, t in ac.outputs.items()}
+        for n in ac.variables:
+            scope.named(n)
+        if self.issues:
+            raise ModelError(self.issues)
+        done_derivs = _compiled(derivatives)
+        done_trims = _compiled(trims)
+        done_outputs = _compiled(extra_outputs)
+        state_dots.update({n: x.node for n, x in done_derivs.items()})
+        trim_exprs.update({n: x.node for n, x in done_trims.items()})
+        body = {n: i for n, i in coeffs.items() if i is not None}
+        for n, i in body.items():
+            p.outputs[n] = i
+        p.outputs["thrust"] = total_thrust
+        xdot, outs = eom.equations_of_motion(p, self.derived, body, total_thrust, ac)
+        for st in self.states[12:]:
+            xdot.append(state_dots[st.name])
+        for st, i in zip(self.states, xdot):
+            p.outputs[f"xdot.{st.name}"] = i
+        for n, i in outs.items():
+            p.outputs[n] = i
+        for n, x in done_outputs.items():
+            p.outputs[n] = x.node
+        for n, node in scope.var_nodes.items():
+            if node is not None:
+                p.outputs.setdefault(n, node)
+        for n, i in trim_exprs.items():
+            p.outputs[f"trim.{n}"] = i
+        return Built(self.path, ac, self.doc, self.states, self.controls, p, trim_exprs, scope.finish(),
+                     self.overrides, self.engine_files, engines, done_outputs, done_derivs, done_trims)
+
+    def _load_engine(self, k: int, e: EngineRef) -> LoadedEngine | None:
+        if e.name in self.loaded:
+            return self.loaded[e.name]
+        loc = ("engines", k, "file")
+        path = (self.path.parent / e.file).resolve()
+        try:
+            edoc = load_yaml(path)
+        except ModelError as exc:
+            for i in exc.issues:
+                if i.code == "io":
+                    self.issues.append(self.doc.issue(f"engine file not found: {e.file}", loc, "missing_file"))
+                else:
+                    self.issues.append(i)
+            return None
+        try:
+            spec = Engine.model_validate(edoc.data)
+        except ValidationError as exc:
+            self.issues.extend(pydantic_issues(exc, edoc))
+            return None
+        return LoadedEngine(spec, edoc, path)
+
+    def _engine(self, k: int, e: EngineRef) -> _CompiledEngine | None:
+        loaded = self._load_engine(k, e)
+        if loaded is None:
+            return None
+        spec, edoc, path = loaded.spec, loaded.doc, loaded.path
+        self.engine_files[e.name] = path
+        unknown = set(e.parameters) - {n for b in spec.constants for n in b.values}
+        for n in sorted(unknown):
+            self.issues.append(self.doc.issue(f"engine {e.file} has no parameter '{n}'",
+                                              ("engines", k, "parameters", n), "unknown_name"))
+        check_sources(spec, edoc, self.issues)
+        check_polynomials(spec, edoc, self.issues)
+        # the engine sees the aircraft's built-ins but not its variables
+        escope = Scope(self.prog, self.issues, self.builtins, edoc, spec, path.parent, e.name, e.parameters)
+        p = self.prog
+        throttle = self.builtins.get(e.throttle)
+        throttle_ref = self.builtins.refs.get(e.throttle)
+        if throttle is None or throttle_ref is None:
+            self.issues.append(self.doc.issue(f"unknown control '{e.throttle}'", ("engines", k, "throttle"),
+                                              "unknown_name"))
+            return None
+        escope.bind_local("throttle", throttle, throttle_ref.target)
+        escope.bind_local("power", p.input(e.state), e.state)
+        cmd = escope.expression(spec.command, ("command",))
+        if cmd is None:
+            return None
+        escope.bind_local("command", cmd.node, escope.prefix + "command")
+        pdot = escope.expression(spec.power_dot, ("power_dot",))
+        thrust = escope.expression(spec.thrust, ("thrust",))
+        for n in spec.variables:
+            escope.named(n)
+        if pdot is None or thrust is None:
+            return None
+        for n, i in escope.var_nodes.items():
+            if i is not None:
+                p.outputs[f"{e.name}.{n}"] = i
+        rec = EngineRecord(e, spec, path, escope.finish(), cmd, pdot, thrust)
+        return _CompiledEngine(rec, p.op("mul", thrust.node, p.const(e.scale)))
+
+
+def _compiled(exprs: dict[str, Expression | None]) -> dict[str, Expression]:
+    return {n: x for n, x in exprs.items() if x is not None}

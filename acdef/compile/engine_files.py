@@ -1,0 +1,52 @@
+"""Validating an engine file on its own (``acdef validate engines/x.yaml``)."""
+
+from __future__ import annotations
+
+from functools import cache
+from pathlib import Path
+
+from pydantic import ValidationError
+
+from acdef.compile.builder import Builder, LoadedEngine
+from acdef.compile.checks import check_polynomials, check_sources
+from acdef.compile.schema_issues import pydantic_issues
+from acdef.errors import Issue, ModelError
+from acdef.format.model import Aircraft, Engine
+from acdef.format.yamlio import Located, load_yaml
+
+
+@cache
+def _host() -> Aircraft:
+    """A neutral aircraft with one engine include, so an engine's expressions see every built-in."""
+    return Aircraft.model_validate({
+        "format_version": 1, "meta": {"name": "engine host", "references": [{"id": "host", "citation": "acdef"}]},
+        "geometry": {"S": 1, "b": 1, "cbar": 1, "source": "host"},
+        "mass": {"weight": 1, "Ix": 1, "Iy": 1, "Iz": 1, "xcg": 0, "xcg_ref": 0, "source": "host"},
+        "controls": [{"name": "throttle", "symbol": "dth", "units": "nd", "min": 0, "max": 1, "source": "host"}],
+        "coefficients": {c: "0" for c in ("CX", "CY", "CZ", "Cl", "Cm", "Cn")},
+        "engines": [{"name": "engine", "file": "<validated engine>", "throttle": "throttle", "state": "power",
+                     "source": "host"}],
+        "trim": {"vt": 100}})
+
+
+def validate_engine_file(path: str | Path) -> list[Issue]:
+    """Every problem of an engine file: schema, sources, polynomials, and its tables and expressions
+    (compiled as the one engine of a neutral host aircraft), located in the engine file itself."""
+    doc = load_yaml(path)
+    try:
+        spec = Engine.model_validate(doc.data)
+    except ValidationError as exc:
+        return pydantic_issues(exc, doc)
+    issues: list[Issue] = []
+    check_sources(spec, doc, issues)
+    check_polynomials(spec, doc, issues)
+    if issues:
+        return issues
+    resolved = Path(path).resolve()
+    host = Builder(_host(), Located({}, {}, "<engine host>"), resolved.parent / "host.yaml",
+                   engines={"engine": LoadedEngine(spec, doc, resolved)})
+    try:
+        host.run()
+    except ModelError as exc:
+        return exc.issues
+    return []

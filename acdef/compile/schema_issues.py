@@ -1,0 +1,45 @@
+"""pydantic validation errors -> located :class:`~acdef.errors.Issue` objects."""
+
+from __future__ import annotations
+
+from pydantic import ValidationError
+
+from acdef.errors import Issue
+from acdef.format.yamlio import Located
+
+#: type tags pydantic inserts into a location for union branches
+_BRANCH_TAGS = ("str", "float", "int", "list[float]")
+
+
+def _is_branch_tag(part: str | int) -> bool:
+    return isinstance(part, str) and (part in _BRANCH_TAGS or part[:1].isupper() and part.endswith("Def")
+                                      or part.startswith(("function-", "constrained-")))
+
+
+def pydantic_issues(exc: ValidationError, doc: Located) -> list[Issue]:
+    """One issue per distinct (place, message), located in ``doc``."""
+    out = []
+    for e in exc.errors():
+        clean = tuple(p for p in e["loc"] if not _is_branch_tag(p))
+        typ = e["type"]
+        if typ == "extra_forbidden":
+            msg = f"unknown key '{clean[-1]}'"
+        elif typ == "missing":
+            msg = f"missing required key '{clean[-1]}'"
+        else:
+            msg = e["msg"]
+            if typ.endswith("_type") or typ.endswith("_parsing"):
+                msg += f" (got {e.get('input')!r})"
+            if clean:
+                msg = f"{clean[-1]}: {msg}"
+        line, col = doc.where(clean)
+        out.append(Issue(msg, doc.file, line, col, clean, typ))
+    # dedupe identical messages at the same place (union branches repeat them)
+    seen: set[tuple[int, int, str]] = set()
+    uniq = []
+    for i in out:
+        key = (i.line, i.col, i.message)
+        if key not in seen:
+            seen.add(key)
+            uniq.append(i)
+    return uniq

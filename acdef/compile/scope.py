@@ -1,0 +1,221 @@
+"""Name resolution: one file's names (the aircraft, or an included engine), compiled on demand.
+
+A name in an expression is looked up in this order: the scope's locals (an engine's
+``throttle``, ``power``, ``command``), its constants, its variables and coefficients, then the
+built-in names (states, controls by name or symbol, atmosphere, mass and geometry, thrust).
+Every resolution is recorded in :attr:`Scope.record`, so later tools reuse it.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from acdef.compile import eom
+from acdef.compile.expr import ExprError, Resolver, compile_expr
+from acdef.compile.record import Expression, Loc, PolynomialRecord, Ref, ScopeRecord
+from acdef.compile.tables import load_table
+from acdef.errors import Issue
+from acdef.format.model import Aircraft, Engine, VariableDef
+from acdef.format.yamlio import Located
+from acdef.ir import Program
+
+
+class Builtins:
+    """The names every scope sees, bound to IR nodes: states, controls, derived quantities, thrust."""
+
+    def __init__(self) -> None:
+        self.nodes: dict[str, int] = {}
+        self.refs: dict[str, Ref] = {}
+
+    def bind(self, name: str, node: int, ref: Ref | None = None) -> None:
+        self.nodes[name] = node
+        self.refs[name] = ref or Ref("builtin", name)
+
+    def update(self, nodes: dict[str, int]) -> None:
+        for n, i in nodes.items():
+            self.bind(n, i)
+
+    def get(self, name: str) -> int | None:
+        return self.nodes.get(name)
+
+
+class Scope:
+    """One file's names compiled on demand into ``prog``, cycle-checked; problems go to ``issues``."""
+
+    def __init__(self, prog: Program, issues: list[Issue], builtins: Builtins, doc: Located,
+                 spec: Aircraft | Engine, base: Path, key: str = "", params: dict[str, float] | None = None):
+        self.prog = prog
+        self.issues = issues
+        self.builtins = builtins
+        self.doc = doc
+        self.spec = spec
+        self.prefix = key + "." if key else ""
+        self.locals: dict[str, int] = {}  # names bound directly to nodes
+        self.local_refs: dict[str, Ref] = {}
+        self.constants: dict[str, float] = {}
+        for blk in spec.constants:
+            self.constants.update(blk.values)
+        self.constants.update(params or {})
+        self.tables: dict[str, int] = {}
+        for name, t in spec.tables.items():
+            td = load_table(self.prefix + name, t, spec.breakpoints, base, doc, ("tables", name), issues)
+            if td is not None:
+                prog.tables.append(td)
+                self.tables[name] = len(prog.tables) - 1
+            else:
+                self.tables[name] = -1
+        self.polys = {n: PolynomialRecord.parse(n, pl) for n, pl in spec.polynomials.items()}
+        self.vars = dict(spec.variables)
+        # coefficients are names too (Cm uses CZ, Cn uses CY in every section-V build-up)
+        self.coeffs: dict[str, str] = dict(spec.coefficients) if isinstance(spec, Aircraft) else {}
+        self.body_coeffs = eom.body_force_expressions(self.coeffs) if self.coeffs else {}
+        self.coeffs.update(self.body_coeffs)
+        self.var_nodes: dict[str, int | None] = {}
+        self._busy: list[str] = []
+        self.record = ScopeRecord(key, self.prefix, spec, dict(self.constants), dict(spec.tables),
+                                  {n: p for n, p in self.polys.items() if p is not None})
+
+    def bind_local(self, name: str, node: int, target: str) -> None:
+        """Bind ``name`` to ``node`` in this scope only; ``target`` is the name it stands for."""
+        self.locals[name] = node
+        self.local_refs[name] = Ref("local", target)
+
+    def all_names(self) -> list[str]:
+        return (list(self.locals) + list(self.constants) + list(self.vars) + list(self.coeffs) + list(self.tables)
+                + list(self.polys) + list(self.builtins.nodes))
+
+    def resolver(self) -> Resolver:
+        return Resolver(self.name, self.call, self.all_names)
+
+    def name(self, n: str) -> int | None:
+        node, ref = self._lookup(n)
+        if ref is not None:
+            self.record.names[n] = ref
+        return node
+
+    def _lookup(self, n: str) -> tuple[int | None, Ref | None]:
+        if n in self.locals:
+            return self.locals[n], self.local_refs[n]
+        if n in self.constants:
+            return self.prog.const(self.constants[n]), Ref("constant", self.prefix + n)
+        if n in self.vars:
+            return self.variable(n), Ref("variable", self.prefix + n)
+        if n in self.coeffs:
+            ref = Ref("body_coefficient" if n in self.body_coeffs else "coefficient", self.prefix + n)
+            return self.variable(n), ref
+        return self.builtins.get(n), self.builtins.refs.get(n)
+
+    def variable(self, n: str) -> int:
+        if n in self.var_nodes:
+            v = self.var_nodes[n]
+            if v is None:
+                raise ExprError(f"'{n}' could not be compiled (see its own error)", 0, "reported")
+            return v
+        if n in self._busy:
+            cyc = self._busy[self._busy.index(n):] + [n]
+            raise ExprError("dependency cycle: " + " -> ".join(cyc), 0, "cycle")
+        self._busy.append(n)
+        try:
+            d = self.vars[n] if n in self.vars else self.coeffs[n]
+            node = self.compile(d.expr if isinstance(d, VariableDef) else d, self.loc_of(n), raise_=True)
+        finally:
+            self._busy.pop()
+        assert node is not None  # raise_=True raises instead of returning None
+        self.var_nodes[n] = node
+        return node
+
+    def loc_of(self, n: str) -> Loc:
+        """Where variable or coefficient ``n`` is written in the file."""
+        if n in self.vars:
+            return ("variables", n) + (("expr",) if isinstance(self.vars[n], VariableDef) else ())
+        return ("coefficients", n) if n in self.coeffs and n not in self.body_coeffs else ("coefficients",)
+
+    def named(self, n: str) -> int | None:
+        """Compile a variable or coefficient once; a cycle is reported where it closes."""
+        if n in self.var_nodes:
+            return self.var_nodes[n]
+        try:
+            return self.variable(n)
+        except ExprError as exc:
+            if exc.code == "cycle":
+                self.issues.append(self.doc.issue(str(exc), self.loc_of(n), "cycle"))
+            self.var_nodes[n] = None
+            return None
+
+    def call(self, f: str, args: list[int]) -> int | None:
+        if f in self.tables:
+            t = self.spec.tables[f]
+            if len(args) != len(t.axes):
+                raise ExprError(f"table {f} has {len(t.axes)} axes ({', '.join(a.name for a in t.axes)}),"
+                                f" called with {len(args)} arguments", 0, "arity")
+            ti = self.tables[f]
+            if ti < 0:
+                raise ExprError(f"table {f} is invalid (see its own error)", 0, "reported")
+            self.record.names[f] = Ref("table", self.prefix + f)
+            return self.prog.table(ti, *args)
+        if f in self.polys:
+            node = self.polynomial(f, args)
+            self.record.names[f] = Ref("polynomial", self.prefix + f)
+            return node
+        return None
+
+    def polynomial(self, f: str, args: list[int]) -> int:
+        pl = self.spec.polynomials[f]
+        if len(args) != len(pl.variables):
+            raise ExprError(f"polynomial {f} takes {len(pl.variables)} arguments ({', '.join(pl.variables)}),"
+                            f" got {len(args)}", 0, "arity")
+        rec = self.polys[f]
+        invalid = ExprError(f"polynomial {f} is invalid (see its own error)", 0, "reported")
+        if rec is None:
+            raise invalid
+        env = dict(zip(rec.variables, args))
+        p = self.prog
+        # repeated products: exact and identical in every back end
+        pieces = [(piece.upto, p.sum(*[p.prod(p.const(t.coef), *[env[v] for v in t.factors])
+                                       for t in piece.terms]))
+                  for piece in rec.pieces]
+        if len(pieces) == 1:
+            return pieces[0][1]
+        if rec.piecewise_on is None or rec.piecewise_on not in env:
+            raise invalid
+        sel = env[rec.piecewise_on]
+        acc = pieces[-1][1]
+        for upto, node in reversed(pieces[:-1]):
+            if upto is None:
+                raise invalid
+            acc = p.op("where", p.op("le", sel, p.const(upto)), node, acc)
+        return acc
+
+    def compile(self, text: str, loc: Loc, raise_: bool = False) -> int | None:
+        try:
+            return compile_expr(text, self.prog, self.resolver())
+        except ExprError as exc:
+            if exc.code == "reported":  # already reported where it happened
+                if raise_:
+                    raise
+                return None
+            if raise_ and exc.code in ("cycle",):
+                raise
+            lead = len(text) - len(text.lstrip())
+            line, col = self.doc.value_where(loc, lead + exc.col)
+            where = f" in '{text.strip()}'" if len(text) < 120 else ""
+            self.issues.append(Issue(f"{exc}{where}", self.doc.file, line, col, loc, exc.code))
+            if raise_:
+                raise ExprError(str(exc), 0, "reported") from None
+            return None
+
+    def expression(self, text: str, loc: Loc) -> Expression | None:
+        """Compile ``text`` (written at ``loc``) and keep its record; ``None`` if it failed (reported)."""
+        node = self.compile(text, loc)
+        return None if node is None else Expression(text, loc, node)
+
+    def finish(self) -> ScopeRecord:
+        """The record, with the compiled variables and coefficients in file order."""
+        rec = self.record
+        for table, names in ((rec.variables, self.vars), (rec.coefficients, self.coeffs)):
+            for n in names:
+                node = self.var_nodes.get(n)
+                if node is not None and n not in self.body_coeffs:
+                    d = names[n]
+                    table[n] = Expression(d.expr if isinstance(d, VariableDef) else d, self.loc_of(n), node)
+        return rec
