@@ -4,6 +4,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+#: a place in a YAML document: the keys and list indices from its root
+Loc = tuple[str | int, ...]
+
 
 @dataclass
 class Issue:
@@ -17,7 +20,7 @@ class Issue:
     file: str = "<input>"
     line: int = 0
     col: int = 0
-    loc: tuple = ()
+    loc: Loc = ()
     code: str = "invalid"
 
     def __str__(self) -> str:

@@ -443,6 +443,9 @@ def run(quick: bool) -> dict:
     if r.get("daveml_import_hl20_s") is not None:
         targets["HL20_aero.dml import: seconds, not minutes (<= 10 s)"] = {
             "value": r["daveml_import_hl20_s"], "limit": 10.0, "met": r["daveml_import_hl20_s"] <= 10}
+        # formerly a wall-clock assertion in tests/test_daveml.py
+        targets["HL20_aero.dml import: well under a few seconds (<= 3 s)"] = {
+            "value": r["daveml_import_hl20_s"], "limit": 3.0, "met": r["daveml_import_hl20_s"] <= 3}
     targets["interpreter: <= 100 us per single-state derivative"] = {
         "value": r["interp_deriv_us"], "limit": 100.0, "met": r["interp_deriv_us"] <= 100}
     r["ratios"] = ratios

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from acdef.compile import build
+from acdef.compile.record import monomial_factors
 from acdef.dynamics import inputs
 from acdef.dynamics.checkcases import run_checks
 from acdef.dynamics.plant import Plant
@@ -76,3 +77,43 @@ def test_hl20_glide_is_unpowered_and_descends():
     assert pl.m == 7 and "throttle" not in pl.control_names
     assert math.degrees(r.gamma) < -5
     assert pl.evaluate(r.x, r.u)["thrust"] == 0.0
+
+
+def test_the_front_end_records_what_it_resolved():
+    b = build.load("f16")
+    assert b.scope is not None and b.scope.key == "" and b.scope.prefix == ""
+    # every name an expression uses is recorded with what it stands for
+    kinds = {ref.kind for ref in b.scope.names.values()}
+    assert {"state", "control", "builtin", "table", "variable"} <= kinds
+    sym = next(c for c in b.controls if c.symbol != c.name)
+    if sym.symbol in b.scope.names:
+        assert b.scope.names[sym.symbol].target == sym.name
+    assert list(b.scope.coefficients) == list(b.aircraft.coefficients)
+    assert b.scope.coefficients["CZ"].text == b.aircraft.coefficients["CZ"]
+    assert b.program.outputs["CZ"] == b.scope.coefficients["CZ"].node
+    # engines: the file already loaded, its locals bound to the aircraft's names
+    (eng,) = b.engines
+    assert eng.path == b.engine_files["main"] and eng.spec.command == eng.command.text
+    assert eng.scope.prefix == "main." and eng.command.node == b.program.outputs["main.command"]
+    throttle = eng.scope.names["throttle"]
+    assert throttle.kind == "local" and throttle.target == eng.ref.throttle
+    assert eng.scope.names["power"].target == eng.ref.state
+
+
+def test_monomials_parse_into_repeated_factors():
+    assert monomial_factors("a*b^2") == [("a", 1), ("b", 2)]
+    assert monomial_factors(" 1 ") == [] and monomial_factors("a+b") is None and monomial_factors("a^x") is None
+
+
+def test_polynomials_are_recorded_parsed():
+    b = build.load("f4")
+    assert b.scope.polynomials, "the F-4 is polynomial"
+    for name, pl in b.scope.polynomials.items():
+        spec = b.aircraft.polynomials[name]
+        assert pl.variables == tuple(spec.variables) and len(pl.pieces) == len(spec.pieces)
+        for piece, given in zip(pl.pieces, spec.pieces):
+            assert piece.upto == given.upto
+            assert [t.coef for t in piece.terms] == list(given.terms.values())
+            for t, mono in zip(piece.terms, given.terms):
+                facs = monomial_factors(mono) or []
+                assert t.factors == tuple(v for v, e in facs for _ in range(e))

@@ -3,11 +3,14 @@
 import re
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
+import yaml
 from conftest import MINI, MINI_ENGINE
 
 from acdef.compile import build
+from acdef.compile.sets import apply_sets
 from acdef.errors import ModelError
 
 LOC = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<msg>.+) \[(?P<code>[a-z_]+)")
@@ -22,49 +25,32 @@ def issues_for(tmp_path, text, engine=MINI_ENGINE):
     return e.value.issues, text.splitlines()
 
 
-CASES = {
-    "unknown key": (MINI.replace("geometry: {S: 300,", "geometry: {Sref: 300, S: 300,"), "extra_forbidden",
-                    "Sref"),
-    "unknown name": (MINI.replace('CY: "-0.9*beta', 'CY: "-0.9*betta'), "unknown_name", "betta"),
-    "arity": (MINI.replace("CZa(alpha_deg) -", "CZa(alpha_deg, 1) -"), "arity", "CZa"),
-    "table shape": (MINI.replace("data: [0.77, 0.0, -0.77, -1.54, -2.2]", "data: [0.77, 0.0, -0.77]"),
-                    "table_shape", "data"),
-    "non-increasing breakpoints": (MINI.replace("[-10, 0, 10, 20, 30]", "[-10, 0, 10, 10, 30]"), "breakpoints",
-                                   "values"),
-    "limits min > max": (MINI.replace("min: -25, max: 25", "min: 25, max: -25"), "value_error", "elevator"),
-    "negative inertia": (MINI.replace("Iy: 55814", "Iy: -55814"), "greater_than", "Iy"),
-    "negative mass": (MINI.replace("weight: 20500", "weight: -1"), "greater_than", "weight"),
-    "boolean for a number": (MINI.replace("S: 300", "S: true"), "float_type", "S"),
-    "string for a number": (MINI.replace("S: 300", "S: '300'"), "float_type", "S"),
-    "infinite number": (MINI.replace("S: 300", "S: .inf"), "finite_number", "S"),
-    "missing csv": (MINI.replace("data: [0.77, 0.0, -0.77, -1.54, -2.2]", "file: nothere.csv"), "missing_file",
-                    "file"),
-    "cycle": (MINI.replace('CL: "-CZa(alpha_deg)"', 'CL: "-CZa(alpha_deg) + k2"\n  k2: "CL*2"'), "cycle", "CL"),
-    "unknown source": (MINI.replace("source: test}\nmass", "source: nobody}\nmass"), "unknown_source",
-                       "source"),
-    "missing coefficient": (MINI.replace('  Cn: "0.1*beta - 0.001*dr - 0.3*rhat"\n', ""), "coefficients",
-                            "coefficients"),
-    "missing engine file": (MINI.replace("file: mini-engine.yaml", "file: none.yaml"), "missing_file", "file"),
-    "yaml syntax": (MINI.replace("controls:\n", "controls:\n  - [unclosed\n"), "yaml_syntax", ""),
-    "duplicate name": (MINI.replace("variables:\n", "variables:\n  CZa: '1'\n"), "duplicate_name", "CZa"),
-    "duplicate key": (MINI.replace('  Cl: "-0.1', '  CY: "0"\n  Cl: "-0.1'), "duplicate_key", "CY"),
-    "unknown trim name": (MINI.replace("trim: {vt: 500, h: 10000}", "trim: {vt: 500, h: 10000, free: [alpha, elevtor]}"),
-                          "unknown_name", "elevtor"),
-}
+#: name -> (broken text, expected code, text the issue's line contains)
+CASES = {c["name"]: (c["replace"], c["with"], c["code"], c["needle"])
+         for c in yaml.safe_load((Path(__file__).parent / "broken_cases.yaml").read_text(encoding="utf-8"))}
 
 
 @pytest.mark.parametrize("name", list(CASES))
 def test_broken_file_is_located(tmp_path, name):
-    text, code, needle = CASES[name]
-    issues, lines = issues_for(tmp_path, text)
+    old, new, code, needle = CASES[name]
+    assert old in MINI, "the case no longer edits the model"
+    issues, lines = issues_for(tmp_path, MINI.replace(old, new))
     hit = [i for i in issues if i.code == code]
     assert hit, [str(i) for i in issues]
     i = hit[0]
     assert i.file.endswith(".yaml") and i.line >= 1 and i.col >= 1
     m = LOC.match(str(i))
     assert m, str(i)
-    if needle and "engine" not in name:
+    if needle and i.file.endswith("bad.yaml"):  # engine-file issues point into the engine file
         assert needle in lines[i.line - 1], (str(i), lines[i.line - 1])
+
+
+def test_more_than_two_engines_is_an_error_at_the_third(tmp_path):
+    old, new, _, _ = CASES["three engines"]
+    issues, lines = issues_for(tmp_path, MINI.replace(old, new))
+    (i,) = [i for i in issues if i.code == "engines"]
+    assert "at most 2 engines" in i.message and "'e3'" in i.message
+    assert i.loc == ("engines", 2) and "name: e3" in lines[i.line - 1]
 
 
 def test_all_errors_in_one_run(tmp_path):
@@ -202,3 +188,32 @@ def test_cycle_among_engine_variables_is_reported_in_the_engine_file(tmp_path):
     issues, _ = issues_for(tmp_path, MINI, engine=engine)
     hit = [i for i in issues if i.code == "cycle"]
     assert hit and hit[0].file.endswith("mini-engine.yaml")
+
+
+def test_set_overrides_by_dotted_path_index_and_name():
+    data = {"mass": {"xcg": 0.3}, "controls": [{"name": "elevator", "max": 25}, {"name": "aileron", "max": 21}]}
+    apply_sets(data, {"mass.xcg": 0.25, "controls.aileron.max": 20, "controls.0.max": 24, "mass.h_eng": 1.0})
+    assert data == {"mass": {"xcg": 0.25, "h_eng": 1.0},
+                    "controls": [{"name": "elevator", "max": 24}, {"name": "aileron", "max": 20}]}
+    for bad in ("nothing", "mass.a.b", "controls.rudder.max", "mass.xcg.deeper"):
+        with pytest.raises(KeyError):
+            apply_sets(data, {bad: 1})
+
+
+def test_set_of_a_missing_key_is_a_model_error(tmp_path):
+    (tmp_path / "mini-engine.yaml").write_text(MINI_ENGINE)
+    (tmp_path / "ok.yaml").write_text(MINI)
+    with pytest.raises(ModelError) as e:
+        build.load(tmp_path / "ok.yaml", {"geometry.nothing.deeper": 1})
+    (i,) = e.value.issues
+    assert i.code == "bad_set" and "geometry.nothing.deeper" in i.message
+
+
+def test_engine_file_problems_are_located_in_the_engine_file(tmp_path):
+    p = tmp_path / "engine.yaml"
+    p.write_text(MINI_ENGINE)
+    assert build.validate_engine_file(p) == []
+    p.write_text(MINI_ENGINE.replace('thrust: "tmax', 'thrust: "unknown_thing + tmax'))
+    issues = build.validate_engine_file(p)
+    assert [i.code for i in issues] == ["unknown_name"]
+    assert issues[0].file == str(p) and "unknown_thing" in p.read_text().splitlines()[issues[0].line - 1]

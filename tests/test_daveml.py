@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import math
 import re
-import time
 from pathlib import Path
 
 import numpy as np
@@ -431,13 +430,11 @@ HL20_OUT = {"CL": "CL", "CD": "CD", "CM": "Cm", "CY": "CY", "CR": "Cl", "CN": "C
 def hl20(tmp_path_factory):
     if not HL20.is_file():
         pytest.skip("HL20_aero.dml absent")
-    t0 = time.perf_counter()
     res = import_daveml([HL20])
-    seconds = time.perf_counter() - t0
     out = tmp_path_factory.mktemp("hl20") / "hl20-daveml.yaml"
     write_import(res, out)
     b, it = _interp(out, list(HL20_OUT.values()) + ["ALP"])
-    return res, seconds, b, it, DirectEvaluator(parse_davefunc(HL20))
+    return res, b, it, DirectEvaluator(parse_davefunc(HL20))
 
 
 def _hl20_eval(b, it, alpha, mach, ctrl=None, beta=2.0, vt=400.0, h=20.0, rates=(0.1, -0.05, 0.02)):
@@ -446,16 +443,16 @@ def _hl20_eval(b, it, alpha, mach, ctrl=None, beta=2.0, vt=400.0, h=20.0, rates=
     return dict(zip(it.output_names, it.run([float(v) for v in x + u + [mach]])))
 
 
-def test_hl20_imports_in_well_under_a_second_with_every_table(hl20):
-    res, seconds, b, _, _ = hl20
-    assert seconds < 3.0
+def test_hl20_imports_with_every_table(hl20):
+    # how long the import takes is measured by benchmarks/run.py (target: <= 3 s)
+    res, b, _, _ = hl20
     assert res.stats["variables"] == 361 and res.stats["functions"] == 241
     assert len(b.program.tables) == res.stats["tables"] >= 169
     assert set(res.aircraft["coefficients"]) == {"CL", "CD", "CY", "Cl", "Cm", "Cn"}
 
 
 def test_hl20_matches_direct_evaluation_of_the_dml_at_random_inputs(hl20):
-    res, _, b, it, ev = hl20
+    res, b, it, ev = hl20
     dml_of = {c.symbol: ("DRUD" if c.symbol == "dr" else c.symbol) for c in b.controls}
     rng = np.random.default_rng(5)
     for _ in range(40):  # deliberately past every table edge: Mach 0..5, alpha -15..40, surfaces +-70
@@ -474,7 +471,7 @@ def test_hl20_matches_direct_evaluation_of_the_dml_at_random_inputs(hl20):
 
 
 def test_hl20_alpha_and_mach_limits_and_clamped_tables(hl20):
-    _, _, b, it, _ = hl20
+    _, b, it, _ = hl20
     at = lambda a, m, **k: _hl20_eval(b, it, a, m, **k)  # noqa: E731
     # alpha limited to [-2, ALP_MAX_LIM(M)]: 26 deg below M 1.009, 15 deg at M 1.1..1.6, 30 above 3
     assert at(35, 0.5)["ALP"] == 26 and at(-9, 0.5)["ALP"] == -2 and at(20, 1.3)["ALP"] == 15

@@ -138,6 +138,32 @@ class Data:
         return total
 
 
+
+def rate_terms(coef: str, a: str) -> str:
+    """Rate damping of a section-V build-up: ``coef``p and ``coef``r (functions of ``a``) times b/2V."""
+    return f" + b2v * ({coef}p({a}) * p + {coef}r({a}) * r)"
+
+
+def pitch_rate_term(coef: str, a: str) -> str:
+    """Pitch-rate term of a section-V build-up: ``coef``q (a function of ``a``) times cbar/2V."""
+    return f" + cq2v * q * {coef}q({a})"
+
+
+#: moment-reference transfer (every build-up): Cm += (xcg_ref - xcg) CZ, Cn -= (cbar/b)(xcg_ref - xcg) CY
+CM_CG = " + (xcg_ref - xcg) * CZ"
+CN_CG = " - (cbar / b) * (xcg_ref - xcg) * CY"
+
+
+def increments(tables: tuple[str, ...], args: str) -> dict[str, str]:
+    """The spec's increments: d<T> = T(args) - <C>0(args), <C> being T's coefficient (``Cl_da20`` -> ``Cl0``)."""
+    return {f"d{t}": f"{t}({args}) - {t.split('_')[0]}0({args})" for t in tables}
+
+
+def moments(a: str, cl: str, cm: str, cn: str) -> dict[str, str]:
+    """Cl, Cm, Cn of a section-V build-up from their own terms: Cl and Cn get the p/r damping (functions of
+    ``a``), Cm and Cn the moment-reference transfer (Cm's own terms include its pitch damping)."""
+    return {"Cl": cl + rate_terms("Cl", a), "Cm": cm + CM_CG, "Cn": cn + rate_terms("Cn", a) + CN_CG}
+
 def control(name, symbol, lo, hi, units="deg", axis=None, guess=0.0, source="garza2003", description=""):
     c = {"name": name, "symbol": symbol, "units": units, "min": lo, "max": hi, "trim_guess": guess,
          "source": source}
@@ -294,24 +320,19 @@ def f16() -> tuple[dict, Data]:
         d.ramp(n, ("alpha_deg", A), ("beta_deg", B))
     for n in ("CXq", "CYp", "CYr", "CZq", "Clp", "Clr", "Cmq", "Cnp", "Cnr"):
         d.ramp(n, ("alpha_deg", A))
-    variables = {
-        # Delta C_l,da=20 = C_l,da=20(alpha, beta) - C_l0(alpha, beta), etc.
-        "dCl_da20": "Cl_da20(alpha_deg, beta_deg) - Cl0(alpha_deg, beta_deg)",
-        "dCl_dr30": "Cl_dr30(alpha_deg, beta_deg) - Cl0(alpha_deg, beta_deg)",
-        "dCn_da20": "Cn_da20(alpha_deg, beta_deg) - Cn0(alpha_deg, beta_deg)",
-        "dCn_dr30": "Cn_dr30(alpha_deg, beta_deg) - Cn0(alpha_deg, beta_deg)",
-    }
+    # Delta C_l,da=20 = C_l,da=20(alpha, beta) - C_l0(alpha, beta), etc.
+    variables = increments(("Cl_da20", "Cl_dr30", "Cn_da20", "Cn_dr30"), "alpha_deg, beta_deg")
     coefficients = {
         "CX": "CX0(alpha_deg, de) + cq2v * q * CXq(alpha_deg)",
         "CY": "-0.02 * beta_deg + 0.021 * (da / 20) + 0.086 * (dr / 30)"
-              " + b2v * (CYp(alpha_deg) * p + CYr(alpha_deg) * r)",
+              + rate_terms("CY", "alpha_deg"),
         "CZ": "CZ0(alpha_deg) * (1 - (beta_deg * pi / 180)**2) - 0.19 * (de / 25)"
               " + cq2v * q * CZq(alpha_deg)",
-        "Cl": "Cl0(alpha_deg, beta_deg) + dCl_da20 * (da / 20) + dCl_dr30 * (dr / 30)"
-              " + b2v * (Clp(alpha_deg) * p + Clr(alpha_deg) * r)",
-        "Cm": "Cm0(alpha_deg, de) + cq2v * q * Cmq(alpha_deg) + (xcg_ref - xcg) * CZ",
-        "Cn": "Cn0(alpha_deg, beta_deg) + dCn_da20 * (da / 20) + dCn_dr30 * (dr / 30)"
-              " + b2v * (Cnp(alpha_deg) * p + Cnr(alpha_deg) * r) - (cbar / b) * (xcg_ref - xcg) * CY",
+        **moments(
+            "alpha_deg",
+            cl="Cl0(alpha_deg, beta_deg) + dCl_da20 * (da / 20) + dCl_dr30 * (dr / 30)",
+            cm="Cm0(alpha_deg, de) + cq2v * q * Cmq(alpha_deg)",
+            cn="Cn0(alpha_deg, beta_deg) + dCn_da20 * (da / 20) + dCn_dr30 * (dr / 30)"),
     }
     ac = aircraft(
         "F-16", geometry=(300.0, 30.0, 11.32), mass=(20500.0, 9496.0, 55814.0, 63100.0, 982.0), xcg_ref=0.35,
@@ -330,23 +351,18 @@ def f106b() -> tuple[dict, Data]:
     for n in ("CYb", "CYp", "CYr", "CNq", "Clb", "Cl0", "Cl_da7", "Cl_dr25", "Clp", "Clr", "Cmq",
               "Cnb", "Cn0", "Cn_da7", "Cn_dr25", "Cnp", "Cnr"):
         d.ramp(n, ("alpha_deg", A))
-    variables = {
-        "dCl_da7": "Cl_da7(alpha_deg) - Cl0(alpha_deg)",
-        "dCl_dr25": "Cl_dr25(alpha_deg) - Cl0(alpha_deg)",
-        "dCn_da7": "Cn_da7(alpha_deg) - Cn0(alpha_deg)",
-        "dCn_dr25": "Cn_dr25(alpha_deg) - Cn0(alpha_deg)",
-    }
+    variables = increments(("Cl_da7", "Cl_dr25", "Cn_da7", "Cn_dr25"), "alpha_deg")
     coefficients = {
         # the spec writes CX and CZ (not CL/CD) because CZ carries the extra -qhat CNq term
         "CX": "CL0(alpha_deg, de) * sin(alpha_deg * pi / 180) - CD0(alpha_deg, de) * cos(alpha_deg * pi / 180)",
         "CY": "CYb(alpha_deg) * beta_deg + b2v * (CYp(alpha_deg) * p + CYr(alpha_deg) * r)",
         "CZ": "-CL0(alpha_deg, de) * cos(alpha_deg * pi / 180) - CD0(alpha_deg, de) * sin(alpha_deg * pi / 180)"
               " - cq2v * q * CNq(alpha_deg)",
-        "Cl": "Clb(alpha_deg) * beta_deg + dCl_da7 * (da / 7) + dCl_dr25 * (dr / 25)"
-              " + b2v * (Clp(alpha_deg) * p + Clr(alpha_deg) * r)",
-        "Cm": "Cm0(alpha_deg, de) + cq2v * q * Cmq(alpha_deg) + (xcg_ref - xcg) * CZ",
-        "Cn": "Cnb(alpha_deg) * beta_deg + dCn_da7 * (da / 7) + dCn_dr25 * (dr / 25)"
-              " + b2v * (Cnp(alpha_deg) * p + Cnr(alpha_deg) * r) - (cbar / b) * (xcg_ref - xcg) * CY",
+        **moments(
+            "alpha_deg",
+            cl="Clb(alpha_deg) * beta_deg + dCl_da7 * (da / 7) + dCl_dr25 * (dr / 25)",
+            cm="Cm0(alpha_deg, de) + cq2v * q * Cmq(alpha_deg)",
+            cn="Cnb(alpha_deg) * beta_deg + dCn_da7 * (da / 7) + dCn_dr25 * (dr / 25)"),
     }
     ac = aircraft(
         "F-106B", geometry=(661.5, 38.13, 23.76), mass=(29776.0, 18634.0, 177858.0, 191236.0, 5539.0),
@@ -393,14 +409,14 @@ def f14() -> tuple[dict, Data]:
     coefficients = {
         "CX": f"CX0({a}, {b}) + dCX_de + dCX_sb60 * (dsb / 60) + dCX_sp55 * (dsp / 55)",
         "CY": f"CY0({a}, {b}) + CY_da({a}, {b}) * da + CY_dr({a}, {b}) * dr + CY_dsp({a}) * dsp"
-              f" + b2v * (CYp({a}) * p + CYr({a}) * r)",
+              + rate_terms("CY", a),
         "CZ": f"CZ0({a}, {b}) + dCZ_de + dCZ_sb60 * (dsb / 60) + dCZ_sp55 * (dsp / 55) + cq2v * q * CZq({a})",
-        "Cl": f"Cl0({a}, {b}) + Cl_da({a}, {b}) * da + Cl_dr({a}, {b}) * dr + Cl_dsp({a}, {b}) * eta_sp_l(mach) * dsp"
-              f" + b2v * (Clp({a}) * p + Clr({a}) * r)",
-        "Cm": f"Cm0({a}, {b}) + dCm_de + dCm_sb60 * (dsb / 60) + dCm_sp55 * (dsp / 55) * eta_sp_m(mach)"
-              f" + cq2v * q * Cmq({a}) + (xcg_ref - xcg) * CZ",
-        "Cn": f"Cn0({a}, {b}) + Cn_da({a}, {b}) * da + Cn_dr({a}, {b}) * dr + Cn_dsp({a}) * dsp"
-              f" + b2v * (Cnp({a}) * p + Cnr({a}) * r) - (cbar / b) * (xcg_ref - xcg) * CY",
+        **moments(
+            a,
+            cl=f"Cl0({a}, {b}) + Cl_da({a}, {b}) * da + Cl_dr({a}, {b}) * dr + Cl_dsp({a}, {b}) * eta_sp_l(mach) * dsp",
+            cm=f"Cm0({a}, {b}) + dCm_de + dCm_sb60 * (dsb / 60) + dCm_sp55 * (dsp / 55) * eta_sp_m(mach)"
+               + pitch_rate_term("Cm", a),
+            cn=f"Cn0({a}, {b}) + Cn_da({a}, {b}) * da + Cn_dr({a}, {b}) * dr + Cn_dsp({a}) * dsp"),
     }
     ac = aircraft(
         "F-14", geometry=(565.0, 64.1, 9.8), mass=(48669.0, 58500.0, 227000.0, 276000.0, -2820.0), xcg_ref=0.16,
@@ -514,9 +530,9 @@ def faser() -> tuple[dict, Data]:
               f" + b2v * (CYps({a}, {M_}) * ps + CYrs({a}, {M_}) * rs)",
         "Cl": "Cl_s * cos(alpha_deg * pi / 180) - Cn_s * sin(alpha_deg * pi / 180)",
         "Cm": f"Cm0({a}, {M_}) + cq2v * q * Cmq({a}, {M_}) + Cmde({a}, {M_}) * (de * pi / 180) + dCm_T"
-              " + (xcg_ref - xcg) * CZ",
+              + CM_CG,
         "Cn": "Cl_s * sin(alpha_deg * pi / 180) + Cn_s * cos(alpha_deg * pi / 180)"
-              " - (cbar / b) * (xcg_ref - xcg) * CY",
+              + CN_CG,
     }
     ac = aircraft(
         "FASER", geometry=(10.0, 7.0, 1.5), mass=(16.5, 1.324, 1.946, 0.627, 0.317), xcg_ref=0.273,
@@ -559,12 +575,11 @@ def hl20() -> tuple[dict, Data]:
               f" + CXdnf({a}) * dnf + CXddf({a}) * abs(ddf) + dCX_lg",
         "CY": f"CY_beta * beta_deg + CYda({a}) * da + CYdr({a}) * dr + CYddf({a}) * ddf",
         "CZ": f"CZ0({a}, {ab}) + CZde({a}) * de + CZdpf({a}) * dpf + CZdnf({a}) * dnf + dCZ_lg",
-        "Cl": f"Cl_beta * beta_deg + Clda({a}) * da + Cldr({a}) * dr + Clddf({a}) * ddf"
-              f" + b2v * (Clp({a}) * p + Clr({a}) * r)",
-        "Cm": f"Cm0({a}, {ab}) + Cmde({a}) * de + Cmdpf({a}) * dpf + Cmdnf({a}) * dnf + dCm_lg + cq2v * q * Cmq({a})"
-              " + (xcg_ref - xcg) * CZ",
-        "Cn": f"Cn0({a}, beta_deg) + Cnda({a}) * da + Cndr({a}) * dr + Cnddf({a}) * ddf"
-              f" + b2v * (Cnp({a}) * p + Cnr({a}) * r) - (cbar / b) * (xcg_ref - xcg) * CY",
+        **moments(
+            a,
+            cl=f"Cl_beta * beta_deg + Clda({a}) * da + Cldr({a}) * dr + Clddf({a}) * ddf",
+            cm=f"Cm0({a}, {ab}) + Cmde({a}) * de + Cmdpf({a}) * dpf + Cmdnf({a}) * dnf + dCm_lg + cq2v * q * Cmq({a})",
+            cn=f"Cn0({a}, beta_deg) + Cnda({a}) * da + Cndr({a}) * dr + Cnddf({a}) * ddf"),
     }
     ac = aircraft(
         "HL-20", geometry=(286.45, 13.89, 28.24), mass=(19100.0, 7512.0, 33594.0, 35644.0, 0.0), xcg_ref=0.54,
@@ -622,12 +637,14 @@ def x31() -> tuple[dict, Data]:
               " + dCY_tv50 * (dtv / 50)",
         "CN": f"CN0({a}, dc) + CN_de({a}, de) * de + dCN_sb50 * (dsb / 50) + dCN_tv50 * (dtv / 50)"
               f" + cq2v * q * CNq({a})",
-        "Cl": f"Cl0({b}) + dCl_dr30 * (dr / 30) + dCl_da30 * (da / 30) + dCl_sb50 * (dsb / 50) + dCl_tv50 * (dtv / 50)"
-              f" + b2v * (Clp({a}) * p + Clr({a}) * r)",
-        "Cm": f"Cm0({a}, dc) + Cm_de({a}, de) * de + dCm_sb50 * (dsb / 50) + dCm_tv50 * (dtv / 50)"
-              f" + cq2v * q * Cmq({a}) + (xcg_ref - xcg) * CZ",
-        "Cn": f"Cn0({b}) + dCn_dr30 * (dr / 30) + dCn_da30 * (da / 30) + dCn_sb50 * (dsb / 50) + dCn_tv50 * (dtv / 50)"
-              f" + b2v * (Cnp({a}) * p + Cnr({a}) * r) - (cbar / b) * (xcg_ref - xcg) * CY",
+        **moments(
+            a,
+            cl=f"Cl0({b}) + dCl_dr30 * (dr / 30) + dCl_da30 * (da / 30) + dCl_sb50 * (dsb / 50)"
+               " + dCl_tv50 * (dtv / 50)",
+            cm=f"Cm0({a}, dc) + Cm_de({a}, de) * de + dCm_sb50 * (dsb / 50) + dCm_tv50 * (dtv / 50)"
+               + pitch_rate_term("Cm", a),
+            cn=f"Cn0({b}) + dCn_dr30 * (dr / 30) + dCn_da30 * (da / 30) + dCn_sb50 * (dsb / 50)"
+               " + dCn_tv50 * (dtv / 50)"),
     }
     ac = aircraft(
         "X-31", geometry=(226.3, 22.83, 12.35), mass=(16000.0, 3553.0, 50645.0, 49367.0, -156.0), xcg_ref=0.5286,
@@ -669,12 +686,11 @@ def a7() -> tuple[dict, Data]:
         "CD": f"CD_tab({a}, de)",
         "CY": f"CY0({a}, abs(beta_deg)) * sign(beta_deg) + CY_dr({a}) * dr + CY_dar({a}, dar) * dar"
               f" - CY_dal({a}, dal) * dal",
-        "Cl": f"Cl0({a}, abs(beta_deg)) * sign(beta_deg) + Cl_dar({a}, dar) - Cl_dal({a}, dal) + Cl_dr({a}) * dr"
-              f" + b2v * (Clp({a}) * p + Clr({a}) * r)",
-        "Cm": f"Cm0({a}, de) + cq2v * q * (Cmq({a}, de) + Cmadot({a}, de)) + Cm_dar({a}, dar) + Cm_dal({a}, dal)"
-              " + (xcg_ref - xcg) * CZ",
-        "Cn": f"Cn0({a}, abs(beta_deg)) * sign(beta_deg) + Cn_dar({a}, dar) - Cn_dal({a}, dal) + Cn_dr({a}) * dr"
-              f" + b2v * (Cnp({a}) * p + Cnr({a}) * r) - (cbar / b) * (xcg_ref - xcg) * CY",
+        **moments(
+            a,
+            cl=f"Cl0({a}, abs(beta_deg)) * sign(beta_deg) + Cl_dar({a}, dar) - Cl_dal({a}, dal) + Cl_dr({a}) * dr",
+            cm=f"Cm0({a}, de) + cq2v * q * (Cmq({a}, de) + Cmadot({a}, de)) + Cm_dar({a}, dar) + Cm_dal({a}, dal)",
+            cn=f"Cn0({a}, abs(beta_deg)) * sign(beta_deg) + Cn_dar({a}, dar) - Cn_dal({a}, dal) + Cn_dr({a}) * dr"),
     }
     ac = aircraft(
         "A-7", geometry=(375.0, 38.7, 10.8), mass=(22699.0, 16970.0, 65430.0, 76130.0, 4030.0), xcg_ref=0.35,

@@ -31,11 +31,14 @@ class LoadedEngine:
     doc: Located
     path: Path
 
-
-@dataclass(frozen=True)
-class _CompiledEngine:
-    record: EngineRecord
-    thrust: int  # scaled thrust node, lb
+    @classmethod
+    def read(cls, path: Path) -> LoadedEngine:
+        """Read and validate an engine file; :class:`ModelError` (located in the file) if it is not one."""
+        doc = load_yaml(path)
+        try:
+            return cls(Engine.model_validate(doc.data), doc, path)
+        except ValidationError as exc:
+            raise ModelError(pydantic_issues(exc, doc)) from None
 
 
 class Builder:
@@ -87,11 +90,11 @@ class Builder:
             res = self._engine(k, e)
             if res is None:
                 continue
-            rec = res.record
-            self.builtins.bind(f"thrust_{e.name}", res.thrust)
-            p.outputs[f"thrust_{e.name}"] = res.thrust
+            rec, thrust = res
+            self.builtins.bind(f"thrust_{e.name}", thrust)
+            p.outputs[f"thrust_{e.name}"] = thrust
             p.outputs[f"{e.name}.command"] = rec.command.node
-            thrusts.append(res.thrust)
+            thrusts.append(thrust)
             state_dots[e.state] = rec.power_dot.node
             trim_exprs[e.state] = rec.command.node
             engines.append(rec)
@@ -143,7 +146,7 @@ class Builder:
         loc = ("engines", k, "file")
         path = (self.path.parent / e.file).resolve()
         try:
-            edoc = load_yaml(path)
+            return LoadedEngine.read(path)
         except ModelError as exc:
             for i in exc.issues:
                 if i.code == "io":
@@ -151,14 +154,9 @@ class Builder:
                 else:
                     self.issues.append(i)
             return None
-        try:
-            spec = Engine.model_validate(edoc.data)
-        except ValidationError as exc:
-            self.issues.extend(pydantic_issues(exc, edoc))
-            return None
-        return LoadedEngine(spec, edoc, path)
 
-    def _engine(self, k: int, e: EngineRef) -> _CompiledEngine | None:
+    def _engine(self, k: int, e: EngineRef) -> tuple[EngineRecord, int] | None:
+        """The engine's record and its scaled thrust node (lb), or ``None`` (reported)."""
         loaded = self._load_engine(k, e)
         if loaded is None:
             return None
@@ -195,7 +193,7 @@ class Builder:
             if i is not None:
                 p.outputs[f"{e.name}.{n}"] = i
         rec = EngineRecord(e, spec, path, escope.finish(), cmd, pdot, thrust)
-        return _CompiledEngine(rec, p.op("mul", thrust.node, p.const(e.scale)))
+        return rec, p.op("mul", thrust.node, p.const(e.scale))
 
 
 def _compiled(exprs: dict[str, Expression | None]) -> dict[str, Expression]:

@@ -7,8 +7,8 @@ from typing import Any
 import numpy as np
 
 from acdef.compile import eom
-from acdef.compile.record import Loc, monomial_factors
-from acdef.errors import Issue
+from acdef.compile.record import monomial_factors
+from acdef.errors import Issue, Loc
 from acdef.format.model import RIGID_BODY_STATES, Aircraft, Engine
 from acdef.format.yamlio import Located
 

@@ -5,14 +5,11 @@ from __future__ import annotations
 from functools import cache
 from pathlib import Path
 
-from pydantic import ValidationError
-
 from acdef.compile.builder import Builder, LoadedEngine
 from acdef.compile.checks import check_polynomials, check_sources
-from acdef.compile.schema_issues import pydantic_issues
 from acdef.errors import Issue, ModelError
-from acdef.format.model import Aircraft, Engine
-from acdef.format.yamlio import Located, load_yaml
+from acdef.format.model import Aircraft
+from acdef.format.yamlio import Located
 
 
 @cache
@@ -32,19 +29,19 @@ def _host() -> Aircraft:
 def validate_engine_file(path: str | Path) -> list[Issue]:
     """Every problem of an engine file: schema, sources, polynomials, and its tables and expressions
     (compiled as the one engine of a neutral host aircraft), located in the engine file itself."""
-    doc = load_yaml(path)
     try:
-        spec = Engine.model_validate(doc.data)
-    except ValidationError as exc:
-        return pydantic_issues(exc, doc)
+        loaded = LoadedEngine.read(Path(path))
+    except ModelError as exc:
+        return exc.issues
     issues: list[Issue] = []
-    check_sources(spec, doc, issues)
-    check_polynomials(spec, doc, issues)
+    check_sources(loaded.spec, loaded.doc, issues)
+    check_polynomials(loaded.spec, loaded.doc, issues)
     if issues:
         return issues
+    # compiled as an include of the host: its table and expression issues name the resolved path
     resolved = Path(path).resolve()
     host = Builder(_host(), Located({}, {}, "<engine host>"), resolved.parent / "host.yaml",
-                   engines={"engine": LoadedEngine(spec, doc, resolved)})
+                   engines={"engine": LoadedEngine.read(resolved)})
     try:
         host.run()
     except ModelError as exc:

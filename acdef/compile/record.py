@@ -11,12 +11,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
+from acdef.errors import Loc
 from acdef.format.model import Aircraft, Control, Engine, EngineRef, Polynomial, Table
 from acdef.format.yamlio import Located
 from acdef.ir import Program
-
-#: a YAML location: keys and list indices from the document root
-Loc = tuple[str | int, ...]
 
 _MONO = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\^\s*(\d+))?\s*$")
 

@@ -11,8 +11,7 @@ from pydantic import ValidationError
 
 from acdef.compile.builder import Builder
 from acdef.compile.expr import ExprError, parse
-from acdef.compile.record import Loc
-from acdef.errors import Issue, ModelError
+from acdef.errors import Issue, Loc, ModelError
 from acdef.format.model import Aircraft
 from acdef.format.yamlio import Located
 

@@ -12,9 +12,9 @@ from pathlib import Path
 
 from acdef.compile import eom
 from acdef.compile.expr import ExprError, Resolver, compile_expr
-from acdef.compile.record import Expression, Loc, PolynomialRecord, Ref, ScopeRecord
+from acdef.compile.record import Expression, PolynomialRecord, Ref, ScopeRecord
 from acdef.compile.tables import load_table
-from acdef.errors import Issue
+from acdef.errors import Issue, Loc
 from acdef.format.model import Aircraft, Engine, VariableDef
 from acdef.format.yamlio import Located
 from acdef.ir import Program

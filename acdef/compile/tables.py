@@ -9,32 +9,39 @@ from __future__ import annotations
 import csv
 import re
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from acdef.errors import Issue
-from acdef.format.model import Table
+from acdef.format.model import BreakpointSet, Table
 from acdef.format.yamlio import Located
 from acdef.ir import TableData
 
+Array = np.ndarray[Any, np.dtype[np.float64]]
 
-def load_table(name: str, t: Table, bpsets: dict, base: Path, doc: Located, loc: tuple,
-                issues: list[Issue]) -> TableData | None:
-    bps: list[np.ndarray | None] = []
+
+def load_table(name: str, t: Table, bpsets: dict[str, BreakpointSet], base: Path, doc: Located,
+               loc: tuple[str | int, ...], issues: list[Issue]) -> TableData | None:
+    """Table ``t`` (named ``name`` in the Program) with its breakpoints and values, scaled; ``None``
+    after reporting to ``issues`` (located at ``loc`` in ``doc``, or in the CSV file) if it is invalid."""
+    bps: list[Array | None] = []
     for k, ax in enumerate(t.axes):
-        b = ax.breakpoints
-        if isinstance(b, str):
-            if b not in bpsets:
-                issues.append(doc.issue(f"unknown breakpoints set '{b}'", loc + ("axes", k, "breakpoints"),
+        given = ax.breakpoints
+        if isinstance(given, str):
+            if given not in bpsets:
+                issues.append(doc.issue(f"unknown breakpoints set '{given}'", loc + ("axes", k, "breakpoints"),
                                         "unknown_name"))
                 return None
-            bps.append(np.asarray(bpsets[b].values, dtype=float))
-        elif b is None:
+            bps.append(np.asarray(bpsets[given].values, dtype=float))
+        elif given is None:
             bps.append(None)
         else:
-            bps.append(np.asarray(b, dtype=float))
+            bps.append(np.asarray(given, dtype=float))
+    full: list[Array]
     if t.data is not None:
-        if any(b is None for b in bps):
+        full = [b for b in bps if b is not None]
+        if len(full) != len(bps):
             issues.append(doc.issue("inline data needs breakpoints on every axis", loc + ("axes",), "breakpoints"))
             return None
         try:
@@ -43,12 +50,13 @@ def load_table(name: str, t: Table, bpsets: dict, base: Path, doc: Located, loc:
             issues.append(doc.issue("table data must be a rectangular nested list of numbers", loc + ("data",),
                                     "table_shape"))
             return None
-        want = tuple(len(b) for b in bps)
+        want = tuple(len(b) for b in full)
         if values.shape != want:
             issues.append(doc.issue(f"table data has shape {values.shape} but the breakpoints give {want}"
                                     " (first axis outermost)", loc + ("data",), "table_shape"))
             return None
     else:
+        assert t.file is not None  # the schema requires data or file
         csv_path = (base / t.file).resolve()
         if not csv_path.is_file():
             issues.append(doc.issue(f"table file not found: {t.file} (looked in {base})", loc + ("file",),
@@ -63,9 +71,9 @@ def load_table(name: str, t: Table, bpsets: dict, base: Path, doc: Located, loc:
             else:
                 issues.append(doc.issue(f"{t.file}: {values_or_err}", loc + ("file",), "table_csv"))
             return None
-        bps, values = values_or_err
+        full, values = values_or_err
     ok = True
-    for k, b in enumerate(bps):
+    for k, b in enumerate(full):
         if isinstance(t.axes[k].breakpoints, str):
             if not np.all(np.diff(b) > 0):
                 ok = False  # reported once, at the breakpoints set
@@ -83,12 +91,14 @@ def load_table(name: str, t: Table, bpsets: dict, base: Path, doc: Located, loc:
         ok = False
     if not ok:
         return None
-    return TableData(name, [np.ascontiguousarray(b) for b in bps], np.ascontiguousarray(values * t.scale),
+    return TableData(name, [np.ascontiguousarray(b) for b in full], np.ascontiguousarray(values * t.scale),
                      [a.extrapolate for a in t.axes], t.source, t.description)
 
 
-def read_csv_table(path: Path, t: Table, bps: list) -> tuple[list, np.ndarray] | str:
-    """Long-format CSV -> (breakpoints, values), or an error message naming the CSV line."""
+def read_csv_table(path: Path, t: Table, bps: list[Array | None]) -> tuple[list[Array], Array] | str:
+    """Long-format CSV -> (breakpoints, values), or an error message naming the CSV line.
+
+    ``bps`` gives the declared breakpoints per axis (``None``: taken from the file)."""
     try:
         with path.open(newline="", encoding="utf-8-sig") as fh:
             lines = list(fh)
@@ -105,7 +115,7 @@ def read_csv_table(path: Path, t: Table, bps: list) -> tuple[list, np.ndarray] |
     if missing:
         return f"line {rows[0][0]}: missing column(s) {', '.join(missing)}; header is {', '.join(header)}"
     pos = {h: i for i, h in enumerate(header)}
-    pts: dict[tuple, float] = {}
+    pts: dict[tuple[float, ...], float] = {}
     for n, r in rows[1:]:
         if len(r) != len(header):
             return f"line {n}: {len(r)} values, the header has {len(header)}"
@@ -123,14 +133,12 @@ def read_csv_table(path: Path, t: Table, bps: list) -> tuple[list, np.ndarray] |
         pts[key] = val
     if not pts:
         return "no data rows (check 'select')"
-    out_bps = []
+    out_bps: list[Array] = []
     for k, b in enumerate(bps):
         vals = np.array(sorted({p[k] for p in pts}))
-        if b is None:
-            b = vals
-        elif len(vals) != len(b) or not np.allclose(vals, np.sort(b)):
+        if b is not None and (len(vals) != len(b) or not np.allclose(vals, np.sort(b))):
             return f"axis '{t.axes[k].name}' values in the file do not match the declared breakpoints"
-        out_bps.append(np.asarray(b, dtype=float))
+        out_bps.append(np.asarray(vals if b is None else b, dtype=float))
     shape = tuple(len(b) for b in out_bps)
     values = np.full(shape, np.nan)
     for key, val in pts.items():

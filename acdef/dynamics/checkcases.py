@@ -52,7 +52,8 @@ class CheckEvaluator:
         self.states = [s.name for s in built.states]
         self.control_names = [c.name for c in built.controls]
         self.controls = {c.name: c.name for c in built.controls} | {c.symbol: c.name for c in built.controls}
-        self._plants: dict = {}
+        self._plants: dict[tuple[tuple[tuple[str, float], ...], tuple[tuple[str, float], ...], tuple[str, ...]],
+                           Plant] = {}
 
     def unknown(self, inputs: dict[str, float]) -> list[str]:
         """Input names that are no state, control, mass/geometry name or derived quantity."""

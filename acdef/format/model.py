@@ -10,12 +10,13 @@ surface deflections in deg.  Every table, polynomial and constant block names th
 
 from __future__ import annotations
 
-from typing import Annotated, Literal, Union
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 Name = Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$", description="An identifier usable in expressions.")]
-Expr = Annotated[str, Field(min_length=1, description="An expression in the acdef expression language (docs/format.md).")]
+Expr = Annotated[str, Field(min_length=1,
+                            description="An expression in the acdef expression language (docs/format.md).")]
 SourceId = Annotated[str, Field(min_length=1, description="The id of a meta.references entry this data comes from.")]
 
 RIGID_BODY_STATES = ("vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "xe", "ye", "h")
@@ -129,7 +130,7 @@ class Table(Strict):
     """N-D gridded table, multilinear interpolation. ``data`` nests with the first axis outermost."""
 
     axes: list[Axis] = Field(min_length=1)
-    data: list | None = None
+    data: list[Any] | None = None
     file: str | None = Field(None, description="Long-format CSV beside the YAML: one column per axis + a value column.")
     column: str | None = Field(None, description="Value column in the CSV (default 'value').")
     select: dict[str, str] = Field({}, description="Use only CSV rows whose columns equal these values.")
@@ -165,7 +166,7 @@ class VariableDef(Strict):
     description: str = ""
 
 
-Variable = Union[Expr, VariableDef]
+Variable = Expr | VariableDef
 
 
 class EngineRef(Strict):
@@ -247,7 +248,7 @@ class Engine(Strict):
     power_units: str = "percent"
 
 
-def json_schema(kind: str = "aircraft") -> dict:
+def json_schema(kind: str = "aircraft") -> dict[str, Any]:
     """The JSON Schema of an aircraft (or engine) file, as published in ``schema/``."""
     model = Aircraft if kind == "aircraft" else Engine
     schema = model.model_json_schema()

@@ -8,10 +8,13 @@ from typing import Any
 
 import yaml
 
-from acdef.errors import Issue, ModelError
+from acdef.errors import Issue, Loc, ModelError
+
+#: (line, column), both 1-based
+Position = tuple[int, int]
 
 
-class Loader(yaml.SafeLoader):
+class Loader(yaml.SafeLoader):  # type: ignore[misc]  # PyYAML has no type information here (yaml is Any)
     """SafeLoader that also reads ``1e-6`` (no dot) as a float, as YAML 1.2 and JSON do."""
 
 
@@ -23,7 +26,7 @@ Loader.add_implicit_resolver(
     list("-+0123456789."))
 
 
-def safe_load(text: str):
+def safe_load(text: str) -> Any:
     """Parse YAML text with :class:`Loader` (used for --set values too)."""
     return yaml.load(text, Loader=Loader)
 
@@ -31,15 +34,15 @@ def safe_load(text: str):
 class Located:
     """Parsed YAML data plus a map from document path to (line, col), both 1-based."""
 
-    def __init__(self, data: Any, positions: dict[tuple, tuple[int, int]], file: str,
-                 values: dict[tuple, tuple[int, int]] | None = None):
+    def __init__(self, data: Any, positions: dict[Loc, Position], file: str,
+                 values: dict[Loc, Position] | None = None):
         self.data = data
         self.positions = positions
         self.values = values or {}
         self.file = file
         self.lines: list[str] = []
 
-    def value_where(self, loc: tuple, offset: int = 0) -> tuple[int, int]:
+    def value_where(self, loc: Loc, offset: int = 0) -> Position:
         """(line, col) of character ``offset`` of a scalar value's text (inside any quotes).
 
         A scalar folded over several lines is followed line by line: each line break of a
@@ -63,7 +66,7 @@ class Located:
             col = len(nxt) - len(nxt.lstrip()) + 1
         return start
 
-    def where(self, loc: tuple) -> tuple[int, int]:
+    def where(self, loc: Loc) -> Position:
         """Best (line, col) for ``loc``: the deepest prefix of the path that has a position."""
         loc = tuple(loc)
         while loc:
@@ -72,12 +75,12 @@ class Located:
             loc = loc[:-1]
         return self.positions.get((), (1, 1))
 
-    def issue(self, message: str, loc: tuple = (), code: str = "invalid") -> Issue:
+    def issue(self, message: str, loc: Loc = (), code: str = "invalid") -> Issue:
         line, col = self.where(loc)
         return Issue(message, self.file, line, col, tuple(loc), code)
 
 
-def _walk(node: yaml.Node, path: tuple, out: dict, values: dict) -> None:
+def _walk(node: yaml.Node, path: Loc, out: dict[Loc, Position], values: dict[Loc, Position]) -> None:
     """Record positions; a mapping key's own position wins over its value's."""
     out.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
     if isinstance(node, yaml.ScalarNode):
@@ -92,11 +95,11 @@ def _walk(node: yaml.Node, path: tuple, out: dict, values: dict) -> None:
             _walk(v, path + (i,), out, values)
 
 
-def _duplicate_keys(node: yaml.Node, path: tuple) -> list:
+def _duplicate_keys(node: yaml.Node, path: Loc) -> list[tuple[Loc, Any, Any]]:
     """(path, key node, first key node) for every repeated mapping key (YAML would keep the last)."""
     out = []
     if isinstance(node, yaml.MappingNode):
-        seen: dict = {}
+        seen: dict[str, Any] = {}
         for k, v in node.value:
             if isinstance(k, yaml.ScalarNode):
                 if k.value in seen:
@@ -133,8 +136,8 @@ def load_yaml_text(text: str, file: str = "<input>") -> Located:
         raise ModelError([Issue(msg, file, line, col, (), "yaml_syntax")]) from None
     except yaml.YAMLError as exc:
         raise ModelError([Issue(f"YAML error: {exc}", file, 1, 1, (), "yaml_syntax")]) from None
-    positions: dict = {}
-    values: dict = {}
+    positions: dict[Loc, Position] = {}
+    values: dict[Loc, Position] = {}
     if node is not None:
         dups = _duplicate_keys(node, ())
         if dups:

@@ -244,12 +244,8 @@ class Exporter:
             if name == "thrust":
                 parts = [ci(self.builtin(f"thrust_{er.ref.name}")) for er in self.engines]
                 deps = {f"thrust_{er.ref.name}" for er in self.engines}
+                # at most two engines (checked by the front end): the same sum as Program.sum
                 calc = cn(0.0) if not parts else (parts[0] if len(parts) == 1 else apply("plus", *parts))
-                if len(parts) > 2:  # left-nested as Program.sum
-                    acc = parts[0]
-                    for x in parts[1:]:
-                        acc = apply("plus", acc, x)
-                    calc = acc
                 return self.add(VDef(name, "thrustBodyForce_X", "lbf", "total thrust along +x body",
                                      {"role": "builtin", "name": name}, calc=calc, is_output=True, std=True,
                                      deps=deps))
