@@ -138,7 +138,8 @@ class Builder:
         for n, i in trim_exprs.items():
             p.outputs[f"trim.{n}"] = i
         return Built(self.path, ac, self.doc, self.states, self.controls, p, trim_exprs, scope.finish(),
-                     self.overrides, self.engine_files, engines, done_outputs, done_derivs, done_trims)
+                     self.overrides, self.engine_files, engines, dict(self.builtins.nodes), done_outputs,
+                     done_derivs, done_trims)
 
     def _load_engine(self, k: int, e: EngineRef) -> LoadedEngine | None:
         if e.name in self.loaded:

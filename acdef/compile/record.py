@@ -150,6 +150,8 @@ class Built:
     engine_files: dict[str, Path] = field(default_factory=dict)
     #: engine includes, then the aircraft's outputs and its declared states' derivatives and trim values
     engines: list[EngineRecord] = field(default_factory=list)
+    #: the built-in names (states, controls, derived quantities, thrust) and their nodes in ``program``
+    builtins: dict[str, int] = field(default_factory=dict)
     outputs: dict[str, Expression] = field(default_factory=dict)
     derivatives: dict[str, Expression] = field(default_factory=dict)
     trims: dict[str, Expression] = field(default_factory=dict)

@@ -47,7 +47,6 @@ from acdef.format.model import VariableDef
 from acdef.interop.daveml import mathml as M
 from acdef.interop.daveml.importer import MARK
 from acdef.interop.daveml.mathml import XNode, apply, ci, cn, el, fmt
-from acdef.ir import Program
 
 DAVEML_NS = "http://daveml.org/2010/DAVEML"
 DOCTYPE = ('<!DOCTYPE DAVEfunc PUBLIC "-//AIAA//DTD for Flight Dynamic Models - Functions 2.0//EN"\n'
@@ -178,17 +177,15 @@ class Exporter:
         return out
 
     def _derived_ir(self) -> None:
-        names = [s.name for s in self.built.states] + [c.name for c in self.ac.controls]
-        p = Program(inputs=names)
-        env = {s.name: p.input(s.name) for s in self.built.states}
-        self.dprog = p
-        self.dnodes = eom.derived_quantities(p, env, self.ac, {})
+        """Built-ins are written from the nodes the front end compiled; a walk stops at states and
+        at other built-ins."""
+        p, self.dnodes = self.prog, self.built.builtins
         self.dstop: dict[int, str] = {}
         for n, i in self.dnodes.items():
             if p.nodes[i].kind != "const" and n in IR_BUILTINS:
                 self.dstop.setdefault(i, n)
         for s in self.built.states:
-            self.dstop[env[s.name]] = s.name
+            self.dstop[self.dnodes[s.name]] = s.name
 
     # -- variableDefs --
     def add(self, v: VDef) -> str:
@@ -257,7 +254,7 @@ class Exporter:
         raise KeyError(name)
 
     def ir_math(self, i: int, deps: set[str], top: bool = False) -> XNode:
-        p = self.dprog
+        p = self.prog
         n = p.nodes[i]
         if not top and i in self.dstop:
             name = self.dstop[i]
