@@ -154,9 +154,10 @@ CM_CG = " + (xcg_ref - xcg) * CZ"
 CN_CG = " - (cbar / b) * (xcg_ref - xcg) * CY"
 
 
-def increments(tables: tuple[str, ...], args: str) -> dict[str, str]:
-    """The spec's increments: d<T> = T(args) - <C>0(args), <C> being T's coefficient (``Cl_da20`` -> ``Cl0``)."""
-    return {f"d{t}": f"{t}({args}) - {t.split('_')[0]}0({args})" for t in tables}
+def increments(tables: tuple[str, ...], args: str, base_args: str | None = None) -> dict[str, str]:
+    """The spec's increments: d<T> = T(args) - <C>0(base_args or args), <C> being T's coefficient
+    (``Cl_da20`` -> ``Cl0``)."""
+    return {f"d{t}": f"{t}({args}) - {t.split('_')[0]}0({base_args or args})" for t in tables}
 
 
 def moments(a: str, cl: str, cm: str, cn: str) -> dict[str, str]:
@@ -394,18 +395,11 @@ def f14() -> tuple[dict, Data]:
     d.ramp("eta_sp_l", ("mach", M), c0=1.0, slopes=[-0.6], description="spoiler rolling-moment efficiency (dummy)")
     d.ramp("eta_sp_m", ("mach", M), c0=0.9, slopes=[-0.4], description="spoiler pitching-moment efficiency (dummy)")
     a, b = "alpha_deg", "beta_deg"
-    variables = {
-        "dCX_de": f"CX_de({a}, {b}, de) - CX0({a}, {b})",
+    variables: dict[str, str] = {}
+    for c in ("CX", "CZ", "Cm"):
+        variables |= increments((f"{c}_de",), f"{a}, {b}, de", f"{a}, {b}")
         # C_X0(alpha) in the sb/sp increments: the 2-D C_X0 at beta = 0 (the spec drops beta there)
-        "dCX_sb60": f"CX_sb60({a}) - CX0({a}, 0)",
-        "dCX_sp55": f"CX_sp55({a}) - CX0({a}, 0)",
-        "dCZ_de": f"CZ_de({a}, {b}, de) - CZ0({a}, {b})",
-        "dCZ_sb60": f"CZ_sb60({a}) - CZ0({a}, 0)",
-        "dCZ_sp55": f"CZ_sp55({a}) - CZ0({a}, 0)",
-        "dCm_de": f"Cm_de({a}, {b}, de) - Cm0({a}, {b})",
-        "dCm_sb60": f"Cm_sb60({a}) - Cm0({a}, 0)",
-        "dCm_sp55": f"Cm_sp55({a}) - Cm0({a}, 0)",
-    }
+        variables |= increments((f"{c}_sb60", f"{c}_sp55"), a, f"{a}, 0")
     coefficients = {
         "CX": f"CX0({a}, {b}) + dCX_de + dCX_sb60 * (dsb / 60) + dCX_sp55 * (dsp / 55)",
         "CY": f"CY0({a}, {b}) + CY_da({a}, {b}) * da + CY_dr({a}, {b}) * dr + CY_dsp({a}) * dsp"
@@ -610,26 +604,11 @@ def x31() -> tuple[dict, Data]:
               "Cm_sb50", "Cm_tv50", "Cn_sb50", "Cn_tv50", "CNq", "Clp", "Clr", "Cmq", "Cnp", "Cnr"):
         d.ramp(n, ("alpha_deg", A))
     a, b = "alpha_deg", "beta_deg"
-    variables = {
-        "dCA_sb50": f"CA_sb50({a}) - CA0({a}, dc)",
-        "dCA_tv50": f"CA_tv50({a}) - CA0({a}, dc)",
-        "dCN_sb50": f"CN_sb50({a}) - CN0({a}, dc)",
-        "dCN_tv50": f"CN_tv50({a}) - CN0({a}, dc)",
-        "dCY_dr30": f"CY_dr30({b}) - CY0({b})",
-        "dCY_da30": f"CY_da30({b}) - CY0({b})",
-        "dCY_sb50": f"CY_sb50({a}) - CY0({b})",
-        "dCY_tv50": f"CY_tv50({a}) - CY0({b})",
-        "dCl_dr30": f"Cl_dr30({b}) - Cl0({b})",
-        "dCl_da30": f"Cl_da30({b}) - Cl0({b})",
-        "dCl_sb50": f"Cl_sb50({a}) - Cl0({b})",
-        "dCl_tv50": f"Cl_tv50({a}) - Cl0({b})",
-        "dCn_dr30": f"Cn_dr30({b}) - Cn0({b})",
-        "dCn_da30": f"Cn_da30({b}) - Cn0({b})",
-        "dCn_sb50": f"Cn_sb50({a}) - Cn0({b})",
-        "dCn_tv50": f"Cn_tv50({a}) - Cn0({b})",
-        "dCm_sb50": f"Cm_sb50({a}) - Cm0({a}, dc)",
-        "dCm_tv50": f"Cm_tv50({a}) - Cm0({a}, dc)",
-    }
+    variables = increments(("CA_sb50", "CA_tv50", "CN_sb50", "CN_tv50"), a, f"{a}, dc")
+    for c in ("CY", "Cl", "Cn"):  # the lateral increments are over the beta-only base tables
+        variables |= increments((f"{c}_dr30", f"{c}_da30"), b)
+        variables |= increments((f"{c}_sb50", f"{c}_tv50"), a, b)
+    variables |= increments(("Cm_sb50", "Cm_tv50"), a, f"{a}, dc")
     coefficients = {
         # CX = -[CA...], CZ = -[CN...] - qhat CNq: the format's axial/normal pair (CZ = -CN is a name)
         "CA": f"CA0({a}, dc) + CA_de({a}, de) * de + dCA_sb50 * (dsb / 50) + dCA_tv50 * (dtv / 50)",
