@@ -209,7 +209,7 @@ def _apply_sets(doc: Doc, sets: dict[str, Any]) -> None:
     from acdef.compile import build
 
     try:
-        build._apply_sets(doc, sets)
+        build.apply_sets(doc, sets)
     except (KeyError, IndexError, TypeError) as exc:
         raise UsageError(f"--set {exc.args[0] if exc.args else ''}: no such key in the imported model") from None
 
