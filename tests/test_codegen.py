@@ -31,7 +31,7 @@ from hypothesis import strategies as st
 
 from acdef.backends import cache as cg_cache
 from acdef.backends import generate_c, generate_numpy, spec_of, write
-from acdef.backends.interp import Interpreter
+from acdef.backends.interp import InterpBackend, Interpreter
 from acdef.compile import build
 from acdef.dynamics.integrate import METHODS, integrate
 from acdef.dynamics.plant import Plant
@@ -119,13 +119,9 @@ trim: {vt: 500, h: 10000}
 @pytest.fixture(scope="session")
 def cache_home(tmp_path_factory):
     d = tmp_path_factory.mktemp("xdg-cache")
-    old = os.environ.get("XDG_CACHE_HOME")
-    os.environ["XDG_CACHE_HOME"] = str(d)
-    yield d
-    if old is None:
-        os.environ.pop("XDG_CACHE_HOME", None)
-    else:
-        os.environ["XDG_CACHE_HOME"] = old
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("XDG_CACHE_HOME", str(d))
+        yield d
 
 
 @pytest.fixture(scope="session")
@@ -262,9 +258,15 @@ def test_error_extrapolation_raises_everywhere(models):
     pl = m["plant"]
     x, u = pl.default_x(), pl.default_u()
     u[2] = 31.0  # rudder beyond the error axis [-30, 30]
-    msg = "table Cerr: axis 1 argument outside [-30, 30] and the axis says extrapolate: error"
-    with pytest.raises(EvaluationError, match=r"table Cerr: axis 1"):
-        m["all"].run(pl._inputs(x, u))
+    # the message names the YAML place of the table call: file:line:col
+    line = next(k for k, text in enumerate(SYNTHETIC.splitlines(), 1) if text.startswith("  Cl:"))
+    col = SYNTHETIC.splitlines()[line - 1].index("Cerr(") + 1
+    msg = (f"synthetic.yaml:{line}:{col}: table Cerr: axis 1 argument outside [-30, 30] and the axis says"
+           " extrapolate: error")
+    for values in (pl._inputs(x, u), [np.array([v]) for v in pl._inputs(x, u)]):  # scalar and array mode
+        with pytest.raises(EvaluationError) as exc:
+            m["all"].run(values)
+        assert str(exc.value) == msg
     for be in (m["numpy"], m["c"]):
         for xx, uu in ((x, u), (np.tile(x, (4, 1)), np.array([pl.default_u()] * 3 + [u]))):
             with pytest.raises(EvaluationError) as exc:
@@ -526,15 +528,9 @@ def test_cache_hit_and_concurrent_builds(tmp_path):
     assert sorted(p.suffix for p in c_dir.iterdir()) == [".c", ".h", ".so"]  # no temporaries left
     # a second build is a cache hit (the library is not rebuilt)
     mtime = lib.stat().st_mtime_ns
-    old = os.environ.get("XDG_CACHE_HOME")
-    os.environ["XDG_CACHE_HOME"] = str(tmp_path)
-    try:
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("XDG_CACHE_HOME", str(tmp_path))
         path, _, _ = cg_cache.build_library(spec_of(build.load("f16")))
-    finally:
-        if old is None:
-            os.environ.pop("XDG_CACHE_HOME")
-        else:
-            os.environ["XDG_CACHE_HOME"] = old
     assert path == lib and lib.stat().st_mtime_ns == mtime
 
 
@@ -547,7 +543,7 @@ def test_no_compiler_falls_back_to_numpy_with_one_warning(monkeypatch, capsys, c
     assert isinstance(b1, cg_cache.NumpyBackend) and isinstance(b2, cg_cache.NumpyBackend)
     err = capsys.readouterr().err
     assert err.count("warning") == 1 and "NumPy back end" in err
-    assert cg_cache.get_backend(pl, "interp") is None
+    assert isinstance(cg_cache.get_backend(pl, "interp"), InterpBackend)
     with pytest.raises(ValueError):
         cg_cache.get_backend(pl, "fortran")
 

@@ -1,8 +1,11 @@
 """Back ends: the reference interpreter and the generated NumPy and C, behind one interface.
 
-:mod:`acdef.backends.interp` evaluates the IR node by node; :mod:`acdef.backends.lower` holds what
-both generators share (names, table look-up plan, literals); :mod:`acdef.backends.numpy_gen` and
-:mod:`acdef.backends.c_gen` spell statements; :mod:`acdef.backends.cache` compiles on demand.
+:mod:`acdef.backends.protocol` is the one interface; :mod:`acdef.backends.interp` evaluates the IR
+node by node; :mod:`acdef.backends.lower` (program-wide: names, shared table axes, error sites) and
+:mod:`acdef.backends.emit` (literals, parentheses, the table look-up plan) hold what both generators
+share; :mod:`acdef.backends.numpy_gen` and :mod:`acdef.backends.c_gen` spell statements;
+:mod:`acdef.backends.cache` compiles on demand; :mod:`acdef.backends.methods` holds the integration
+methods.  Op meanings and spellings come from :mod:`acdef.ir.ops`.
 """
 
 from __future__ import annotations
@@ -11,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, spec_of
+from acdef.backends.protocol import Backend
 
 
 def generate_numpy(model: Any) -> str:
@@ -49,12 +53,14 @@ def write(model: Any, target: str, outdir: str | Path) -> list[Path]:
     return out
 
 
-def backend(model: Any, name: str, outputs: list[str] | None = None):
-    """A compiled back end ("numpy" or "c") for the model, or ``None`` for "interp".
+def backend(model: Any, name: str, outputs: list[str] | None = None) -> Backend:
+    """The back end ``name`` ("interp", "numpy" or "c") for the model: a
+    :class:`~acdef.backends.protocol.Backend`.
 
-    The object has ``run(values)`` like :class:`acdef.backends.interp.Interpreter` (``outputs`` default:
+    It has ``run(values)`` like :class:`acdef.backends.interp.Interpreter` (``outputs`` default:
     the state derivatives), ``deriv(x, u)`` (also its ``__call__``, so it can be passed as
-    ``simulate(..., deriv=...)``) and ``integrate(x0, t, U, method)`` (whole trajectory; C for "c").
+    ``simulate(..., deriv=...)``), ``outputs``/``eval`` and ``integrate(x0, t, U, method)`` (whole
+    trajectory; in C for "c").
     "c" falls back to "numpy", with one warning on stderr, when no C compiler is found.
     """
     from acdef.backends.cache import get_backend
@@ -62,4 +68,4 @@ def backend(model: Any, name: str, outputs: list[str] | None = None):
     return get_backend(model, name, outputs)
 
 
-__all__ = ["GENERATOR_VERSION", "ModelSpec", "spec_of", "generate_numpy", "generate_c", "write", "backend"]
+__all__ = ["GENERATOR_VERSION", "Backend", "ModelSpec", "spec_of", "generate_numpy", "generate_c", "write", "backend"]

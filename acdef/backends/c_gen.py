@@ -11,45 +11,29 @@ Exported (``P`` = ``acdef_<stem>``): ``P_deriv`` / ``P_deriv_n`` (one / N states
 ``P_eval`` / ``P_eval_n`` (every named output), ``P_integrate`` / ``P_integrate_n`` (whole
 trajectories with a control time history; euler, rk2, rk4, ab3 as :mod:`acdef.dynamics.integrate`,
 controls saturated and interpolated at the stage times as :mod:`acdef.dynamics.simulate`).  Every
-function returns 0, or ``1 + 16 * table + axis`` when a table axis with ``extrapolate: error``
-is evaluated outside its breakpoints.
+function returns 0, or ``1 + 16 * site + axis`` when a table axis with ``extrapolate: error``
+is evaluated outside its breakpoints; ``P_error_sites[site]`` names the table call's YAML place
+(the sites are :attr:`acdef.backends.lower.Lowered.error_sites`).
 """
 
 from __future__ import annotations
 
-import math
+from collections.abc import Callable
 
 import numpy as np
 
 from acdef import __version__
-from acdef.backends.lower import GENERATOR_VERSION, BodyEmitter, Lowered, ModelSpec, strip_parens
+from acdef.backends.emit import BodyEmitter, float_literal, strip_parens
+from acdef.backends.lower import GENERATOR_VERSION, Axis, Lowered, ModelSpec, TableInfo
+from acdef.backends.methods import METHODS, AdamsBashforth, Tableau
 from acdef.backends.text import c_str, comment
-from acdef.dynamics.integrate import METHODS, AdamsBashforth, Tableau
+from acdef.ir import REGISTRY
+from acdef.ir.ops import Spelling, c_helpers
 
 INLINE_LIMIT = 80
 
-_BIN = {"add": "+", "sub": "-", "mul": "*", "div": "/"}
-_CMP = {"lt": "<", "le": "<=", "gt": ">", "ge": ">=", "eq": "==", "ne": "!="}
-_FUN = {"pow": "pow", "abs": "fabs", "sign": "acdef_sign", "min": "acdef_min", "max": "acdef_max",
-        "sqrt": "sqrt", "exp": "exp", "log": "log", "log10": "log10", "sin": "sin", "cos": "cos", "tan": "tan",
-        "asin": "asin", "acos": "acos", "atan": "atan", "atan2": "atan2", "floor": "floor", "ceil": "ceil"}
-
+#: support functions of the table look-up (the ops' own helpers come from the registry)
 _HELPERS = {
-    "acdef_sign": """/* sign(0) = 0, sign(NaN) = NaN, as acdef.interp */
-static inline double acdef_sign(double a)
-{
-    return a > 0.0 ? 1.0 : (a < 0.0 ? -1.0 : (a == 0.0 ? 0.0 : a));
-}""",
-    "acdef_min": """/* fmin: the other argument when one is NaN */
-static inline double acdef_min(double a, double b)
-{
-    return a != a ? b : (b != b ? a : (a < b ? a : b));
-}""",
-    "acdef_max": """/* fmax: the other argument when one is NaN */
-static inline double acdef_max(double a, double b)
-{
-    return a != a ? b : (b != b ? a : (a > b ? a : b));
-}""",
     "find_uniform": """/* clip(searchsorted(bp, x, 'right') - 1, 0, n - 2) on a (nearly) uniform grid x0 + k h:
    the guess (x - x0) / h is within one interval of the answer, one comparison corrects it */
 static inline int find_uniform(const double *bp, int n, double x0, double h, double x)
@@ -90,13 +74,7 @@ static inline int find_bisect(const double *bp, int n, double x)
 
 def lit(v: float) -> str:
     """A C double literal that reads back as exactly ``v``."""
-    v = float(v)
-    if math.isnan(v):
-        return "NAN"
-    if math.isinf(v):
-        return "INFINITY" if v > 0 else "(-INFINITY)"
-    s = repr(v)  # shortest round-trip form: 0.5, 1e-05, 1e+16 are all C double literals
-    return f"({s})" if s.startswith("-") else s
+    return float_literal(v, "NAN", "INFINITY")
 
 
 def _array(name: str, values: np.ndarray) -> list[str]:
@@ -116,16 +94,18 @@ def _array(name: str, values: np.ndarray) -> list[str]:
 class _CBody(BodyEmitter):
     """Straight-line C for one set of roots; ``input_expr(k)`` reads program input k."""
 
-    TRUE, FALSE, NONZERO = "1", "0", "({} != 0.0)"
     INLINE_LIMIT = INLINE_LIMIT
 
-    def __init__(self, low: Lowered, roots: list[int], input_expr, helpers: set[str]):
+    def __init__(self, low: Lowered, roots: list[int], input_expr: Callable[[int], str], helpers: set[str]):
         self.helpers = helpers
         self.input_expr = input_expr
         super().__init__(low, roots)
 
-    def lit(self, v: float) -> str:
-        return lit(v)
+    def spelling(self, op: str) -> Spelling:
+        sp = REGISTRY[op].c
+        if sp.helper:
+            self.helpers.add(sp.helper)
+        return sp
 
     def load(self, name: str, k: int) -> str:
         return f"const double {name} = {self.input_expr(k)};"
@@ -133,127 +113,58 @@ class _CBody(BodyEmitter):
     def assign(self, name: str, expr: str) -> str:
         return f"const double {name} = {expr};"
 
-    def _op(self, op: str, a: tuple[int, ...]) -> tuple[str, str | None]:
-        if op in _BIN:
-            return f"({self.f(a[0])} {_BIN[op]} {self.f(a[1])})", None
-        if op == "neg":
-            return f"(-{self.f(a[0])})", None
-        if op in _CMP:
-            be = f"({self.f(a[0])} {_CMP[op]} {self.f(a[1])})"
-            return f"({be} ? 1.0 : 0.0)", be
-        if op in ("and", "or"):
-            be = f"({self.b(a[0])} {'&&' if op == 'and' else '||'} {self.b(a[1])})"
-            return f"({be} ? 1.0 : 0.0)", be
-        if op == "not":
-            be = f"(!{self.b(a[0])})"
-            return f"({be} ? 1.0 : 0.0)", be
-        if op == "where":
-            return f"({self.b(a[0])} ? {self.f(a[1])} : {self.f(a[2])})", None
-        fn = _FUN[op]
-        if fn.startswith("acdef_"):
-            self.helpers.add(fn)
-        return f"{fn}({', '.join(self.f(j) for j in a)})", None
+    def assign_int(self, name: str, expr: str) -> str:
+        return f"const int {name} = {expr};"
 
-    def _table(self, i: int) -> None:
-        low, prog = self.low, self.prog
-        n = prog.nodes[i]
-        ti = int(n.value)
-        info = low.tables[ti]
-        t = info.data
+    def comment(self, text: str) -> str:
+        return "/* " + comment(text) + " */"
+
+    def search(self, ax: Axis, x: str) -> str:
+        bs = ax.bp
+        uni = bs.uniform
+        if uni is not None:
+            self.helpers.add("find_uniform")
+            return f"find_uniform({bs.ident}, {bs.n}, {lit(uni[0])}, {lit(uni[1])}, {x})"
+        self.helpers.add("find_bisect")
+        return f"find_bisect({bs.ident}, {bs.n}, {x})"
+
+    def element(self, array: str, index: str) -> str:
+        return f"{array}[{index}]"
+
+    def clamp01(self, f: str) -> str:
+        return f"{f} < 0.0 ? 0.0 : ({f} > 1.0 ? 1.0 : {f})"
+
+    def finish_table(self, i: int, info: TableInfo, result: str, corners: list[str]) -> None:
+        """As the interpreter's scalar mode, axis by axis: a NaN argument gives NaN (and stops the
+        checks), an argument outside the breakpoints of an ``error`` axis returns its status."""
+        low, L, t, name = self.low, self.lines, info.data, self.low.var(i)
         axes = low.table_axes[i]
-        name = low.var(i)
-        L = self.lines
-        L.append("/* " + comment(f"{name} = {t.name}({', '.join(self.f(a) for a in n.args)})") + " */")
-        fr = []
-        for k, ax in enumerate(axes):
-            x = self.f(ax.arg)
-            bs = ax.bp
-            if id(ax) not in self.done_axes:
-                self.done_axes.add(id(ax))
-                uni = bs.uniform
-                if uni is not None:
-                    self.helpers.add("find_uniform")
-                    L.append(f"const int {ax.index_var} = find_uniform({bs.ident}, {bs.n}, {lit(uni[0])},"
-                             f" {lit(uni[1])}, {x});")
-                else:
-                    self.helpers.add("find_bisect")
-                    L.append(f"const int {ax.index_var} = find_bisect({bs.ident}, {bs.n}, {x});")
-                L.append(f"const double {ax.frac_var} = ({x} - {bs.ident}[{ax.index_var}])"
-                         f" / {bs.ident}_D[{ax.index_var}];")
-            if t.extrapolate[k] == "clamp":
-                if id(ax) not in self.done_clamp:
-                    self.done_clamp.add(id(ax))
-                    f0 = ax.frac_var
-                    L.append(f"const double {ax.clamp_var} = {f0} < 0.0 ? 0.0 : ({f0} > 1.0 ? 1.0 : {f0});")
-                fr.append(ax.clamp_var)
-            else:
-                fr.append(ax.frac_var)
-        strides = info.strides
-        d = len(axes)
-        if d == 1:
-            kv = axes[0].index_var
-        else:
-            key = (tuple(ax.index_var for ax in axes), tuple(strides))
-            kv = self.kvars.get(key)
-            if kv is None:
-                kv = self.kvars[key] = self.namer("k_" + "_".join(ax.index_var[2:] for ax in axes))
-                terms = [f"{ax.index_var} * {s}" if s != 1 else ax.index_var for ax, s in zip(axes, strides)]
-                L.append(f"const int {kv} = {' + '.join(terms)};")
-        V, D = info.ident, f"{info.ident}_D"
-        inner: list[str] = []
-        counter = [0]
-
-        def at(off: int) -> str:
-            return kv if off == 0 else f"{kv} + {off}"
-
-        def blend(level: int, off: int) -> str:
-            if level == d - 1:
-                ix = at(off)
-                return f"{V}[{ix}] + {fr[level]} * {D}[{ix}]"
-            names = []
-            for o in (off, off + strides[level]):
-                e = blend(level + 1, o)
-                c = f"c{counter[0]}"
-                counter[0] += 1
-                inner.append(f"const double {c} = {e};")
-                names.append(c)
-            lo, hi = names
-            return f"{lo} + {fr[level]} * ({hi} - {lo})"
-
-        result = blend(0, 0)
-        # extrapolate: error -- as the interpreter's scalar mode, axis by axis: a NaN argument gives
-        # NaN (and stops the checks), an argument outside the breakpoints is an error
         checks = []
         last_err = max((k for k, m in enumerate(t.extrapolate) if m == "error"), default=-1)
+        site = low.error_sites.index(i) if last_err >= 0 else -1
         for k in range(last_err + 1):
             x = self.f(axes[k].arg)
             checks.append(("nan", x, k))
             if t.extrapolate[k] == "error":
                 b = axes[k].bp.values
                 checks.append(("err", f"{x} < {lit(b[0])} || {x} > {lit(b[-1])}", k))
-        if not checks and not inner:
+        if not checks and not corners:
             L.append(f"const double {name} = {result};")
-        elif not checks:
-            L.append(f"double {name};")
-            L.append("{")
-            L += ["    " + s for s in inner]
-            L.append(f"    {name} = {result};")
-            L.append("}")
-        else:
-            L.append(f"double {name};")
-            first = True
-            for kind, cond, k in checks:
-                kw = "if" if first else "} else if"
-                first = False
-                if kind == "nan":
-                    L += [f"{kw} ({cond} != {cond}) {{", f"    {name} = NAN;"]
-                else:
-                    L += [f"{kw} ({cond}) {{", f"    return {1 + 16 * ti + k}; /* " + comment(f"{t.name} axis {k + 1}: error") + " */"]
-            L.append("} else {")
-            L += ["    " + s for s in inner]
-            L.append(f"    {name} = {result};")
-            L.append("}")
-        self.rep[i] = name
+            return
+        L.append(f"double {name};")
+        if not checks:
+            L += ["{", *("    " + s for s in corners), f"    {name} = {result};", "}"]
+            return
+        first = True
+        for kind, cond, k in checks:
+            kw = "if" if first else "} else if"
+            first = False
+            if kind == "nan":
+                L += [f"{kw} ({cond} != {cond}) {{", f"    {name} = NAN;"]
+            else:
+                where = comment(f"{t.name} axis {k + 1}: error")
+                L += [f"{kw} ({cond}) {{", f"    return {1 + 16 * site + k}; /* {where} */"]
+        L += ["} else {", *("    " + s for s in corners), f"    {name} = {result};", "}"]
 
 
 def _integrators(P: str, nx: int, nu: int) -> list[str]:
@@ -452,13 +363,14 @@ def generate(spec: ModelSpec) -> tuple[str, str]:
     G = P.upper()
     nx, nu, nin, nout = len(spec.states), len(spec.controls), len(prog.inputs), len(prog.outputs)
     ids = {name: k for k, name in enumerate(METHODS)}
+    sites = [f"{prog.nodes[i].loc or '?'} {prog.tables[prog.nodes[i].table].name}" for i in low.error_sites]
     banner = [f"   Generated by acdef.backends.c_gen (generator {GENERATOR_VERSION}, acdef {__version__}) from the",
               f"   acdef IR of the model {P}_model_name read from {P}_source_file; do not edit.  C99, needs only libm."]
     # -- header
     H = [f"/* {P}.h -- state derivative, outputs and fixed-step integrators.", *banner,
          "", "   States (x), controls (u) and outputs are in the orders of the name arrays below; a status",
-         "   of 0 is success, otherwise 1 + 16 * table + axis for a table axis with extrapolate: error",
-         "   evaluated outside its breakpoints (table indexes " + P + "_table_names). */",
+         "   of 0 is success, otherwise 1 + 16 * site + axis for a table axis with extrapolate: error",
+         "   evaluated outside its breakpoints (" + P + "_error_sites[site] names the table call). */",
          f"#ifndef {G}_H", f"#define {G}_H", "", "#include <stddef.h>", "",
          f"#define {G}_N_STATES {nx}", f"#define {G}_N_CONTROLS {nu}", f"#define {G}_N_INPUTS {nin}",
          f"#define {G}_N_OUTPUTS {nout}", f"#define {G}_N_TABLES {len(prog.tables)}", ""]
@@ -469,6 +381,7 @@ def generate(spec: ModelSpec) -> tuple[str, str]:
           f"extern const char *const {P}_input_names[{nin}]; /* states, then controls */",
           f"extern const char *const {P}_output_names[{nout}];",
           f"extern const char *const {P}_table_names[{max(1, len(prog.tables))}];",
+          f"extern const char *const {P}_error_sites[{max(1, len(sites))}]; /* 'file:line:col table' */",
           f"extern const char *const {P}_model_name; /* meta.name */",
           f"extern const char *const {P}_source_file; /* the YAML file's name */", "",
           "/* xdot = f(x, u): x[N_STATES], u[N_CONTROLS] -> xdot[N_STATES] */",
@@ -505,6 +418,9 @@ def generate(spec: ModelSpec) -> tuple[str, str]:
         S.append(f"const char *const {P}_{what}_names[{n}] = {{")
         S += [f"    {c_str(s)}," for s in items]
         S.append("};")
+    S.append(f"const char *const {P}_error_sites[{max(1, len(sites))}] = {{")
+    S += [f"    {c_str(s)}," for s in sites or [""]]
+    S.append("};")
     S += [f"const char *const {P}_model_name = {c_str(spec.name)};",
           f"const char *const {P}_source_file = {c_str(spec.file)};"]
     S += ["", "/* -- breakpoints (each distinct vector once; _D[i] = bp[i+1] - bp[i]) ----------------- */"]
@@ -520,9 +436,9 @@ def generate(spec: ModelSpec) -> tuple[str, str]:
         S += _array(info.ident, info.flat)
         S += _array(f"{info.ident}_D", info.last_diffs)
     S += ["", "/* -- helpers ---------------------------------------------------------------------------- */"]
-    for h in ("acdef_sign", "acdef_min", "acdef_max", "find_uniform", "find_bisect"):
+    for h, text in (c_helpers() | _HELPERS).items():
         if h in helpers:
-            S += [_HELPERS[h], ""]
+            S += [text, ""]
     S += ["/* -- state derivative ------------------------------------------------------------------- */",
           "static int xdot_impl(const double *x, const double *u, double *xdot)", "{", "    (void)x;", "    (void)u;"]
     S += ["    " + ln for ln in xb.lines]

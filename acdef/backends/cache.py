@@ -24,12 +24,14 @@ import sys
 import tempfile
 import types
 from pathlib import Path
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
-from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, spec_of
-from acdef.dynamics.integrate import METHODS
+from acdef.backends.interp import InterpBackend
+from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, error_sites, site_message, spec_of
+from acdef.backends.protocol import Backend, method_id
 from acdef.errors import EvaluationError
 from acdef.io.atomic import atomic_write
 
@@ -138,50 +140,15 @@ def load_numpy_module(spec: ModelSpec) -> types.ModuleType:
 
 
 def _error_message(spec: ModelSpec, status: int) -> str:
+    """The message of a C status: ``file:line:col: table ...`` (see :mod:`acdef.backends.c_gen`)."""
     if status < 0:
         return "unknown integration method"
-    ti, axis = divmod(status - 1, 16)
-    t = spec.program.tables[ti]
-    bp = t.breakpoints[axis]
-    return (f"table {t.name}: axis {axis + 1} argument outside [{bp[0]:g}, {bp[-1]:g}]"
-            " and the axis says extrapolate: error")
+    site, axis = divmod(status - 1, 16)
+    return site_message(spec.program, error_sites(spec.program)[site], axis)
 
 
-def _method_id(method: str) -> int:
-    ids = {name: k for k, name in enumerate(METHODS)}
-    if method not in ids:
-        raise ValueError(f"unknown method '{method}' (choose {', '.join(METHODS)})")
-    return ids[method]
-
-
-class _Backend:
-    kind = ""
-
-    def __init__(self, spec: ModelSpec, outputs: list[str] | None):
-        self.spec = spec
-        self.n, self.m = len(spec.states), len(spec.controls)
-        self.output_names = list(spec.xdot_names if outputs is None else outputs)
-        unknown = [k for k in self.output_names if k not in spec.program.outputs]
-        if unknown:
-            raise KeyError(f"unknown output(s) {unknown}")
-        self._xdot_only = self.output_names == spec.xdot_names
-
-    def __call__(self, x, u) -> np.ndarray:
-        return self.deriv(x, u)
-
-    def __repr__(self) -> str:
-        return f"<acdef {self.kind} back end for {self.spec.name}>"
-
-    def _check_xu(self, x, u) -> tuple[np.ndarray, np.ndarray]:
-        x = np.asarray(x, dtype=float)
-        u = np.asarray(u, dtype=float)
-        if x.shape[-1:] != (self.n,) or u.shape[-1:] != (self.m,):
-            raise ValueError(f"x needs {self.n} states and u {self.m} controls; got shapes {x.shape} and {u.shape}")
-        return x, u
-
-
-class NumpyBackend(_Backend):
-    """The generated NumPy module behind the Interpreter-like interface."""
+class NumpyBackend(Backend):
+    """The generated NumPy module behind the :class:`~acdef.backends.protocol.Backend` interface."""
 
     kind = "numpy"
 
@@ -189,13 +156,13 @@ class NumpyBackend(_Backend):
         super().__init__(spec_of(model), outputs)
         self.module = load_numpy_module(self.spec)
 
-    def _call(self, fn, *a):
+    def _call(self, fn: Callable[..., Any], *a: Any) -> Any:
         try:
             return fn(*a)
         except self.module.EvaluationError as exc:
             raise EvaluationError(str(exc)) from None
 
-    def run(self, values: list) -> list:
+    def run(self, values: list[Any]) -> list[Any]:
         """One value (float or array) per program input -> the outputs in ``output_names`` order."""
         scalar = all(isinstance(v, float) for v in values)
         if self._xdot_only:  # through deriv: large batches go in cache-sized slices
@@ -206,24 +173,27 @@ class NumpyBackend(_Backend):
         r = self._call(self.module.evaluate, values, self.output_names)
         return [float(r[k]) if scalar else r[k] for k in self.output_names]
 
-    def deriv(self, x, u) -> np.ndarray:
-        x, u = self._check_xu(x, u)
-        return self._call(self.module.deriv, x, u)
+    def deriv(self, x: Any, u: Any) -> np.ndarray:
+        xa, ua = self._check_xu(x, u)
+        out: np.ndarray = self._call(self.module.deriv, xa, ua)
+        return out
 
-    def outputs(self, x, u, names: list[str] | None = None) -> dict[str, np.ndarray]:
-        x, u = self._check_xu(x, u)
-        return self._call(self.module.outputs, x, u, names)
+    def outputs(self, x: Any, u: Any, names: list[str] | None = None) -> dict[str, np.ndarray]:
+        xa, ua = self._check_xu(x, u)
+        out: dict[str, np.ndarray] = self._call(self.module.outputs, xa, ua, names)
+        return out
 
-    def integrate(self, x0, t, U, method: str = "rk2") -> np.ndarray:
+    def integrate(self, x0: Any, t: Any, U: Any, method: str = "rk2") -> np.ndarray:
         """States at every time in ``t`` (controls ``U`` saturated and interpolated as simulate does)."""
-        _method_id(method)
-        return self._call(self.module.integrate, np.asarray(x0, dtype=float), t, U, method)
+        method_id(method)
+        out: np.ndarray = self._call(self.module.integrate, np.asarray(x0, dtype=float), t, U, method)
+        return out
 
 
 _P = ctypes.c_void_p
 
 
-class CBackend(_Backend):
+class CBackend(Backend):
     """The generated C, compiled into a shared library and called through ctypes."""
 
     kind = "c"
@@ -313,7 +283,7 @@ class CBackend(_Backend):
         ``U`` has one row of controls per time; they are saturated to the control limits and
         linearly interpolated at the stage times, as :func:`acdef.dynamics.simulate.simulate` does.
         """
-        mid = _method_id(method)
+        mid = method_id(method)
         t = np.ascontiguousarray(t, dtype=float)
         K = len(t)
         U = np.ascontiguousarray(U, dtype=float)
@@ -332,11 +302,12 @@ class CBackend(_Backend):
         return X
 
 
-def get_backend(model: Any, name: str, outputs: list[str] | None = None):
-    """``None`` for "interp", else a :class:`NumpyBackend` or :class:`CBackend` (see :func:`acdef.codegen.backend`)."""
+def get_backend(model: Any, name: str, outputs: list[str] | None = None) -> Backend:
+    """An :class:`~acdef.backends.interp.InterpBackend`, :class:`NumpyBackend` or :class:`CBackend`
+    (see :func:`acdef.backends.backend`)."""
     global _warned_no_cc
     if name == "interp":
-        return None
+        return InterpBackend(model, outputs)
     if name == "numpy":
         return NumpyBackend(model, outputs)
     if name == "c":

@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from acdef.ir import Program, TableData, is_const
+from acdef.ir import Kind, Program, TableData, is_const
 
 #: bump when generated code changes for the same model (part of the cache key)
 GENERATOR_VERSION = "1"
@@ -229,23 +229,23 @@ class Lowered:
         self.names: dict[int, str] = {}
         for inp in prog.inputs:  # inputs first: they keep their own names
             for i, n in enumerate(prog.nodes):
-                if n.kind == "input" and n.op == inp:
+                if n.kind == Kind.INPUT and n.name == inp:
                     self.names[i] = namer(inp)
         for oname, i in prog.outputs.items():
-            if i not in self.names and prog.nodes[i].kind in ("op", "table"):
+            if i not in self.names and prog.nodes[i].kind in (Kind.OP, Kind.TABLE):
                 self.names[i] = namer(oname)
         for i, n in enumerate(prog.nodes):
-            if n.kind == "table" and i not in self.names:
-                self.names[i] = namer(prog.tables[int(n.value)].name)
+            if n.kind == Kind.TABLE and i not in self.names:
+                self.names[i] = namer(prog.tables[n.table].name)
         # tables and breakpoint sets actually used
         self.tables: dict[int, TableInfo] = {}
         self.bpsets: dict[bytes, BpSet] = {}
         self.axes: dict[tuple[bytes, int], Axis] = {}
         self.table_axes: dict[int, list[Axis]] = {}  # table node -> its axes
         for i, n in enumerate(prog.nodes):
-            if n.kind != "table" or not self.need_all[i]:
+            if n.kind != Kind.TABLE or not self.need_all[i]:
                 continue
-            ti = int(n.value)
+            ti = n.table
             if ti not in self.tables:
                 self.tables[ti] = TableInfo(namer("T_" + prog.tables[ti].name), prog.tables[ti], ti)
             t = prog.tables[ti]
@@ -282,7 +282,7 @@ class Lowered:
 
     def _alias(self, i: int) -> int | None:
         n = self.prog.nodes[i]
-        if n.kind != "op":
+        if n.kind != Kind.OP:
             return None
         if n.op == "mul":
             a, b = n.args
@@ -295,11 +295,17 @@ class Lowered:
                 self.prog.nodes[n.args[0]].value != 0 else (n.args[2], n.args[1])
             # the dropped branch is not evaluated: only if it cannot raise (no 'error' table axis)
             dead = self.prog.used([drop])
-            if any(d and m.kind == "table" and "error" in self.prog.tables[int(m.value)].extrapolate
+            if any(d and m.kind == Kind.TABLE and "error" in self.prog.tables[m.table].extrapolate
                    for d, m in zip(dead, self.prog.nodes)):
                 return None
             return keep
         return None
+
+    @property
+    def error_sites(self) -> list[int]:
+        """Table nodes with an ``extrapolate: error`` axis, in node order: a generated status
+        ``1 + 16 * site + axis`` names ``error_sites[site]`` (and so its YAML place)."""
+        return error_sites(self.prog)
 
     def need(self, roots: list[int]) -> list[bool]:
         need = [False] * len(self.prog.nodes)
@@ -314,7 +320,7 @@ class Lowered:
     def inlinable(self, i: int) -> bool:
         """Unnamed op used once: written inside its user's expression instead of a variable."""
         n = self.prog.nodes[i]
-        return n.kind == "op" and i not in self.names and self.uses[i] == 1
+        return n.kind == Kind.OP and i not in self.names and self.uses[i] == 1
 
     def var(self, i: int) -> str:
         return self.names.get(i) or f"t{i}"
@@ -322,99 +328,29 @@ class Lowered:
     def order(self, roots: list[int]) -> list[int]:
         """Nodes to materialise (as variables) for these roots, in topological order."""
         need = self.need(roots)
-        return [i for i, n in enumerate(self.prog.nodes) if need[i] and n.kind in ("op", "table", "input")]
+        return [i for i, n in enumerate(self.prog.nodes) if need[i] and n.kind in (Kind.OP, Kind.TABLE, Kind.INPUT)]
 
 
-def strip_parens(e: str) -> str:
-    """Drop one pair of outer parentheses if they enclose the whole expression."""
-    if e.startswith("(") and e.endswith(")"):
-        depth = 0
-        for k, ch in enumerate(e):
-            depth += ch == "("
-            depth -= ch == ")"
-            if depth == 0 and k < len(e) - 1:
-                return e
-        return e[1:-1]
-    return e
+def error_sites(prog: Program) -> list[int]:
+    """See :attr:`Lowered.error_sites`."""
+    return [i for i, n in enumerate(prog.nodes)
+            if n.kind == Kind.TABLE and "error" in prog.tables[n.table].extrapolate]
 
 
-class BodyEmitter:
-    """Straight-line code for one set of roots, shared by the NumPy and C generators.
+def range_message(t: TableData, axis: int) -> str:
+    """The message of an ``extrapolate: error`` failure (every back end words it so)."""
+    bp = t.breakpoints[axis]
+    return (f"table {t.name}: axis {axis + 1} argument outside [{bp[0]:g}, {bp[-1]:g}]"
+            " and the axis says extrapolate: error")
 
-    Walks the lowered IR in order: inputs are loaded once, tables are emitted by the target,
-    every other node becomes an inline expression (short, used once) or a named local.  A
-    target supplies the literal syntax, the statement forms and ``_op`` / ``_table``.
-    """
 
-    TRUE, FALSE, NONZERO = "1", "0", "({} != 0.0)"
-    INLINE_LIMIT = 80  # longest expression written inside its single user
+def site_message(prog: Program, node: int, axis: int) -> str:
+    """``file:line:col: `` + :func:`range_message` for table node ``node`` (no place if it has none)."""
+    n = prog.nodes[node]
+    msg = range_message(prog.tables[n.table], axis)
+    return f"{n.loc}: {msg}" if n.loc is not None else msg
 
-    def __init__(self, low: Lowered, roots: list[int]):
-        self.low = low
-        self.prog = low.prog
-        self.lines: list[str] = []
-        self.rep: dict[int, str] = {}  # node -> float-valued expression
-        self.brep: dict[int, str] = {}  # node -> bool-valued expression (inlined comparisons)
-        self.done_axes: set[int] = set()
-        self.done_clamp: set[int] = set()
-        self.kvars: dict[tuple, str] = {}
-        self.namer = Namer(set(low.namer.taken))
-        self._emit(roots)
 
-    # target syntax
-    def lit(self, v: float) -> str:
-        raise NotImplementedError
-
-    def load(self, name: str, k: int) -> str:
-        """Statement binding ``name`` to program input ``k``."""
-        raise NotImplementedError
-
-    def assign(self, name: str, expr: str) -> str:
-        raise NotImplementedError
-
-    def _op(self, op: str, a: tuple[int, ...]) -> tuple[str, str | None]:
-        """(float expression, bool expression or None)."""
-        raise NotImplementedError
-
-    def _table(self, i: int) -> None:
-        raise NotImplementedError
-
-    # shared
-    def f(self, i: int) -> str:
-        n = self.prog.nodes[i]
-        if n.kind == "const":
-            return self.lit(n.value)
-        return self.rep[i]
-
-    def b(self, i: int) -> str:
-        if i in self.brep:
-            return self.brep[i]
-        n = self.prog.nodes[i]
-        if n.kind == "const":
-            return self.TRUE if n.value != 0 else self.FALSE
-        return self.NONZERO.format(self.rep[i])
-
-    def _emit(self, roots: list[int]) -> None:
-        low, prog = self.low, self.prog
-        for i in low.order(roots):
-            n = prog.nodes[i]
-            if n.kind == "input":
-                self.rep[i] = low.var(i)
-                self.lines.append(self.load(low.var(i), prog.inputs.index(n.op)))
-                continue
-            if n.kind == "table":
-                self._table(i)
-                continue
-            if i in low.alias:  # where(const, a, b) or x * 1.0: the value of one argument
-                j = low.alias[i]
-                fexpr, bexpr = self.f(j), self.brep.get(j)
-            else:
-                fexpr, bexpr = self._op(n.op, n.args)
-            if low.inlinable(i) and len(fexpr) <= self.INLINE_LIMIT:
-                self.rep[i] = fexpr
-                if bexpr is not None:
-                    self.brep[i] = bexpr
-            else:
-                name = low.var(i)
-                self.lines.append(self.assign(name, strip_parens(fexpr)))
-                self.rep[i] = name
+def located_message(low: Lowered, site: int, axis: int) -> str:
+    """:func:`site_message` of error site ``site`` (see :attr:`Lowered.error_sites`)."""
+    return site_message(low.prog, low.error_sites[site], axis)

@@ -10,39 +10,26 @@ AB3 start, same control interpolation and saturation as :mod:`acdef.dynamics.sim
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from acdef import __version__
-from acdef.backends.lower import GENERATOR_VERSION, BodyEmitter, Lowered, ModelSpec
+from acdef.backends.emit import BodyEmitter, float_literal
+from acdef.backends.lower import GENERATOR_VERSION, Axis, Lowered, ModelSpec, TableInfo, located_message
+from acdef.backends.methods import ADAMS, TABLEAUX, runtime_source
 from acdef.backends.text import comment, py_str
-from acdef.dynamics.integrate import METHODS, AdamsBashforth, Tableau
+from acdef.ir import REGISTRY
+from acdef.ir.ops import Spelling
 
 INLINE_LIMIT = 72  # longest expression written inside its single user
-
-_BIN = {"add": "+", "sub": "-", "mul": "*", "div": "/"}
-_CMP = {"lt": "np.less", "le": "np.less_equal", "gt": "np.greater", "ge": "np.greater_equal",
-        "eq": "np.equal", "ne": "np.not_equal"}
-_FUN = {"pow": "np.power", "abs": "np.abs", "sign": "np.sign", "min": "np.fmin", "max": "np.fmax",
-        "sqrt": "np.sqrt", "exp": "np.exp", "log": "np.log", "log10": "np.log10", "sin": "np.sin",
-        "cos": "np.cos", "tan": "np.tan", "asin": "np.arcsin", "acos": "np.arccos", "atan": "np.arctan",
-        "atan2": "np.arctan2", "floor": "np.floor", "ceil": "np.ceil"}
 
 
 def lit(v: float) -> str:
     """A Python literal that reads back as exactly ``v``."""
-    v = float(v)
-    if math.isnan(v):
-        return "np.nan"
-    if math.isinf(v):
-        return "np.inf" if v > 0 else "(-np.inf)"
-    s = repr(v)
-    return f"({s})" if v < 0 or s.startswith("-") else s
+    return float_literal(v, "np.nan", "np.inf")
 
 
 def _array(name: str, values: np.ndarray, indent: str = "") -> list[str]:
-    vals = [repr(float(v)) for v in np.asarray(values, dtype=float).ravel()]
+    vals = [lit(v) for v in np.asarray(values, dtype=float).ravel()]
     lines, cur = [], ""
     for s in vals:
         piece = s + ", "
@@ -59,14 +46,17 @@ class _Body(BodyEmitter):
     """Straight-line NumPy code for one set of roots (inputs come from the list ``v``)."""
 
     TRUE, FALSE, NONZERO = "True", "False", "({} != 0)"
+    BOOL_TO_FLOAT = "{}.astype(_F)"
+    NAN, INF = "np.nan", "np.inf"
+    CORNER = "_c"
     INLINE_LIMIT = INLINE_LIMIT
 
     def __init__(self, low: Lowered, roots: list[int]):
-        self.offvars: dict[tuple, str] = {}
+        self.offvars: dict[tuple[str, int], str] = {}
         super().__init__(low, roots)
 
-    def lit(self, v: float) -> str:
-        return lit(v)
+    def spelling(self, op: str) -> Spelling:
+        return REGISTRY[op].numpy
 
     def load(self, name: str, k: int) -> str:
         return f"{name} = v[{k}]"
@@ -74,99 +64,32 @@ class _Body(BodyEmitter):
     def assign(self, name: str, expr: str) -> str:
         return f"{name} = {expr}"
 
-    def _op(self, op: str, a: tuple[int, ...]) -> tuple[str, str | None]:
-        """(float expression, bool expression or None)."""
-        if op in _BIN:
-            return f"({self.f(a[0])} {_BIN[op]} {self.f(a[1])})", None
-        if op == "neg":
-            return f"(-{self.f(a[0])})", None
-        if op in _CMP:
-            be = f"{_CMP[op]}({self.f(a[0])}, {self.f(a[1])})"
-            return f"{be}.astype(_F)", be
-        if op in ("and", "or"):
-            be = f"np.logical_{op}({self.b(a[0])}, {self.b(a[1])})"
-            return f"{be}.astype(_F)", be
-        if op == "not":
-            be = f"np.logical_not({self.b(a[0])})"
-            return f"{be}.astype(_F)", be
-        if op == "where":
-            return f"np.where({self.b(a[0])}, {self.f(a[1])}, {self.f(a[2])})", None
-        return f"{_FUN[op]}({', '.join(self.f(j) for j in a)})", None
+    assign_int = assign
 
-    def _table(self, i: int) -> None:
-        low, prog = self.low, self.prog
-        n = prog.nodes[i]
-        ti = int(n.value)
-        info = low.tables[ti]
-        t = info.data
-        axes = low.table_axes[i]
-        name = low.var(i)
-        argtxt = ", ".join(self.f(a) for a in n.args)
-        self.lines.append("# " + comment(f"{name} = {t.name}({argtxt})"))
-        fr = []
-        for k, ax in enumerate(axes):
-            x = self.f(ax.arg)
-            bs = ax.bp
-            if id(ax) not in self.done_axes:
-                self.done_axes.add(id(ax))
-                self.lines.append(f"{ax.index_var} = np.clip(np.searchsorted(_{bs.ident}, {x}, side=\"right\") - 1,"
-                                  f" 0, {bs.n - 2})")
-                self.lines.append(f"{ax.frac_var} = ({x} - _{bs.ident}.take({ax.index_var}))"
-                                  f" / _{bs.ident}_D.take({ax.index_var})")
-            mode = t.extrapolate[k]
-            if mode == "clamp":
-                if id(ax) not in self.done_clamp:
-                    self.done_clamp.add(id(ax))
-                    self.lines.append(f"{ax.clamp_var} = np.clip({ax.frac_var}, 0.0, 1.0)")
-                fr.append(ax.clamp_var)
-            else:
-                fr.append(ax.frac_var)
-                if mode == "error":
-                    b = bs.values
-                    msg = (f"table {t.name}: axis {k + 1} argument outside [{b[0]:g}, {b[-1]:g}]"
-                           " and the axis says extrapolate: error")
-                    self.lines.append(f"if np.any({x} < {lit(b[0])}) or np.any({x} > {lit(b[-1])}):")
-                    self.lines.append(f"    raise EvaluationError({py_str(msg)})")
-        strides = info.strides
-        d = len(axes)
-        if d == 1:
-            kv = axes[0].index_var
-        else:
-            key = (tuple(ax.index_var for ax in axes), tuple(strides))
-            kv = self.kvars.get(key)
-            if kv is None:
-                kv = self.kvars[key] = self.namer("k_" + "_".join(ax.index_var[2:] for ax in axes))
-                terms = [f"{ax.index_var} * {s}" if s != 1 else ax.index_var for ax, s in zip(axes, strides)]
-                self.lines.append(f"{kv} = {' + '.join(terms)}")
-        V, D = f"_{info.ident}", f"_{info.ident}_D"
-        counter = [0]
+    def comment(self, text: str) -> str:
+        return "# " + comment(text)
 
-        def index(off: int) -> str:
-            if off == 0:
-                return kv
-            key = (kv, off)
-            if key not in self.offvars:
-                self.offvars[key] = self.namer(f"{kv}_{off}")
-                self.lines.append(f"{self.offvars[key]} = {kv} + {off}")
-            return self.offvars[key]
+    def search(self, ax: Axis, x: str) -> str:
+        return f"np.clip(np.searchsorted(_{ax.bp.ident}, {x}, side=\"right\") - 1, 0, {ax.bp.n - 2})"
 
-        def blend(level: int, off: int) -> str:
-            if level == d - 1:
-                ix = index(off)
-                return f"{V}.take({ix}) + {fr[level]} * {D}.take({ix})"
-            lo = blend(level + 1, off)
-            hi = blend(level + 1, off + strides[level])
-            names = []
-            for e in (lo, hi):  # both corners once, as table_array's lo / hi
-                c = f"_c{counter[0]}"
-                counter[0] += 1
-                self.lines.append(f"{c} = {e}")
-                names.append(c)
-            lo, hi = names
-            return f"{lo} + {fr[level]} * ({hi} - {lo})"
+    def element(self, array: str, index: str) -> str:
+        return f"_{array}.take({index})"
 
-        self.lines.append(f"{name} = {blend(0, 0)}")
-        self.rep[i] = name
+    def clamp01(self, f: str) -> str:
+        return f"np.clip({f}, 0.0, 1.0)"
+
+    def offset(self, kv: str, off: int) -> str:
+        key = (kv, off)
+        if key not in self.offvars:
+            self.offvars[key] = self.namer(f"{kv}_{off}")
+            self.lines.append(f"{self.offvars[key]} = {kv} + {off}")
+        return self.offvars[key]
+
+    def range_check(self, info: TableInfo, site: int, axis: int, x: str) -> None:
+        b = info.data.breakpoints[axis]
+        msg = located_message(self.low, site, axis)
+        self.lines.append(f"if np.any({x} < {lit(b[0])}) or np.any({x} > {lit(b[-1])}):")
+        self.lines.append(f"    raise EvaluationError({py_str(msg)})")
 
 
 def _function(name: str, doc: str, body: _Body, ret: list[str]) -> list[str]:
@@ -191,14 +114,11 @@ def _tuple_lines(name: str, items: list[str]) -> list[str]:
 
 
 def _methods_literal() -> list[str]:
-    rk, ab = [], []
-    for name, m in METHODS.items():
-        if isinstance(m, Tableau):
-            rk.append(f"    {name!r}: ({m.a!r}, {m.b!r}, {m.c!r}),")
-        elif isinstance(m, AdamsBashforth):
-            ab.append(f"    {name!r}: ({m.beta!r}, {m.starter.name!r}),")
-    return (["#: explicit Runge-Kutta tableaux (a, b, c), as acdef.dynamics.integrate", "TABLEAUX = {"] + rk + ["}",
-            "#: Adams-Bashforth methods (beta, Runge-Kutta starter), as acdef.integrate", "ADAMS = {"] + ab + ["}"])
+    rk = [f"    {name!r}: {tab!r}," for name, tab in TABLEAUX.items()]
+    ab = [f"    {name!r}: {m!r}," for name, m in ADAMS.items()]
+    return (["#: explicit Runge-Kutta tableaux (a, b, c), as acdef.backends.methods", "TABLEAUX = {", *rk, "}",
+             "#: Adams-Bashforth methods (beta, Runge-Kutta starter), as acdef.backends.methods", "ADAMS = {", *ab,
+             "}"])
 
 
 _RUNTIME = '''
@@ -256,69 +176,19 @@ def evaluate(values, names=None, shape=None):
     return {k: np.broadcast_to(r[k], shape) for k in names}
 
 
-def control_function(t, U):
-    """u(t): the rows of U saturated to U_MIN..U_MAX, linearly interpolated, held beyond the ends."""
-    t = np.asarray(t, dtype=_F)
-    U = np.clip(np.asarray(U, dtype=_F), U_MIN, U_MAX)
-
-    def u_of_t(tt):
-        k = np.searchsorted(t, tt, side="right") - 1
-        if k < 0:
-            return U[0]
-        if k >= len(t) - 1:
-            return U[-1]
-        f = (tt - t[k]) / (t[k + 1] - t[k])
-        return U[k] if f <= 1e-12 else U[k] + f * (U[k + 1] - U[k])
-    return u_of_t
-
-
-def _rk_step(f, tab, x, t, dt, u_of_t):
-    a, b, c = tab
-    ks = []
-    for i, ci in enumerate(c):
-        xi = x
-        for aij, kj in zip(a[i], ks):
-            if aij:
-                xi = xi + dt * aij * kj
-        ks.append(f(xi, u_of_t(t + ci * dt)))
-    x_next = x
-    for bi, ki in zip(b, ks):
-        if bi:
-            x_next = x_next + dt * bi * ki
-    return x_next, ks[0]
-
-
 def integrate(x0, t, U, method="rk2"):
     """States at every time in t: x0 (N_STATES,) or (N, N_STATES); U one row of controls per time.
 
-    Controls are saturated and interpolated at the stage times as acdef.dynamics.simulate does; the
-    methods are acdef.dynamics.integrate's (AB3 starts with RK2).  Returns (len(t),) + x0.shape.
+    Controls are saturated to U_MIN..U_MAX and interpolated at the stage times by control_function;
+    the methods are acdef's (AB3 starts with RK2).  Returns (len(t),) + x0.shape.
     """
-    if method not in TABLEAUX and method not in ADAMS:
-        raise ValueError(f"unknown method {method!r} (choose {', '.join(list(TABLEAUX) + list(ADAMS))})")
     t = np.asarray(t, dtype=_F)
-    u_of_t = control_function(t, U)
-    out = np.empty((len(t),) + np.shape(x0))
-    out[0] = x0
-    x = np.asarray(x0, dtype=_F)
-    hist = []
-    for k in range(len(t) - 1):
-        dt = t[k + 1] - t[k]
-        if method in TABLEAUX:
-            x, _ = _rk_step(deriv, TABLEAUX[method], x, t[k], dt, u_of_t)
-        else:
-            beta, starter = ADAMS[method]
-            s = len(beta)
-            if len(hist) < s - 1:
-                x_next, k1 = _rk_step(deriv, TABLEAUX[starter], x, t[k], dt, u_of_t)
-                hist.insert(0, k1)
-                x = x_next
-            else:
-                hist.insert(0, deriv(x, u_of_t(t[k])))
-                del hist[s:]
-                x = x + dt * sum(bj * fj for bj, fj in zip(beta, hist))
-        out[k + 1] = x
-    return out
+    U = np.clip(np.asarray(U, dtype=_F), U_MIN, U_MAX)
+    return integrate_with(deriv, x0, t, control_function(t, U), method, TABLEAUX, ADAMS)
+
+
+# -- the stepping code of acdef.backends.methods, verbatim but for type annotations ------------
+
 '''
 
 
@@ -377,5 +247,5 @@ def generate(spec: ModelSpec) -> str:
     body = _Body(low, all_roots)
     ret = ["    return {"] + [f"        {py_str(k)}: {body.f(i)}," for k, i in prog.outputs.items()] + ["    }"]
     L += _function("_outputs", "Every named output, from one value per INPUT_NAMES.", body, ret)
-    text = "\n".join(L) + "\n" + _RUNTIME
+    text = "\n".join(L) + "\n" + _RUNTIME + "\n" + runtime_source()
     return text

@@ -451,6 +451,17 @@ def cmd_codegen(args) -> int:
     return 0
 
 
+def cmd_ir(args) -> int:
+    """Print the aircraft's IR program, one line per node (``--locations``: the YAML place of each)."""
+    pl = _load(args)
+    text = pl.program.text(locations=args.locations)
+    if args.json:
+        print(json.dumps({"aircraft": pl.name, "program": text}, indent=2))
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
 def cmd_import_daveml(args) -> int:
     import os
     import time
@@ -611,6 +622,10 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="directory to write (created if missing)")
     p.set_defaults(func=cmd_codegen)
 
+    p = sub.add_parser("ir", parents=[common], help="print the expression IR program")
+    p.add_argument("aircraft")
+    p.add_argument("--locations", action="store_true", help="the YAML place each node came from")
+    p.set_defaults(func=cmd_ir)
     p = sub.add_parser("import-daveml", parents=[common], help="DAVE-ML (AIAA S-119) DAVEfunc files -> acdef YAML")
     p.add_argument("files", nargs="+", metavar="FILE.dml", help="aero, propulsion and inertia DAVEfunc files")
     p.add_argument("-o", "--output", required=True, metavar="MODEL.yaml", help="aircraft (or engine) YAML to write")

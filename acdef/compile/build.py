@@ -22,7 +22,7 @@ from acdef.compile.tables import load_table
 from acdef.errors import Issue, ModelError
 from acdef.format.model import RIGID_BODY_STATES, RIGID_BODY_UNITS, Aircraft, Engine, Polynomial, VariableDef
 from acdef.format.yamlio import Located, load_yaml
-from acdef.ir import Program
+from acdef.ir import Program, SourceLoc
 
 _MONO = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\^\s*(\d+))?\s*$")
 
@@ -259,8 +259,10 @@ class Scope:
         return acc
 
     def compile(self, text: str, loc: tuple, raise_: bool = False) -> int | None:
+        lead = len(text) - len(text.lstrip())
+        where = lambda off: SourceLoc(self.doc.file, *self.doc.value_where(loc, lead + off))  # noqa: E731
         try:
-            return compile_expr(text, self.b.prog, self.resolver())
+            return compile_expr(text, self.b.prog, self.resolver(), where)
         except ExprError as exc:
             if exc.code == "reported":  # already reported where it happened
                 if raise_:

@@ -17,11 +17,13 @@ import ast
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from acdef.ir import DEG, OPS, Program
+from acdef.ir import DEG, Program, SourceLoc
+from acdef.ir.ops import BUILTIN_FUNCS, OP_FUNCS
 
-FUNCS_1 = {"abs", "sign", "sqrt", "exp", "log", "log10", "sin", "cos", "tan", "asin", "acos", "atan",
-           "floor", "ceil"}
-FUNCS = FUNCS_1 | {"min", "max", "atan2", "where", "piecewise", "clip", "deg", "rad"}
+#: every built-in function (from the op registry: one op each, or defined in ops below)
+FUNCS = set(BUILTIN_FUNCS)
+#: built-ins that are one op with exactly its arity (min/max also take more arguments)
+FUNCS_1 = {f for f, o in OP_FUNCS.items() if o.arity == 1}
 
 _BINOPS = {ast.Add: "add", ast.Sub: "sub", ast.Mult: "mul", ast.Div: "div", ast.Pow: "pow"}
 _CMPOPS = {ast.Lt: "lt", ast.LtE: "le", ast.Gt: "gt", ast.GtE: "ge", ast.Eq: "eq", ast.NotEq: "ne"}
@@ -71,15 +73,24 @@ def _hint(name: str, known: list[str]) -> str:
     return f" (did you mean {', '.join(close)}?)" if close else ""
 
 
-def compile_expr(text: str, prog: Program, res: Resolver) -> int:
-    """Parse ``text`` and emit its nodes into ``prog``; return the root node index."""
+#: the YAML place of character ``offset`` of the (stripped) expression text
+Where = Callable[[int], SourceLoc | None]
+
+
+def compile_expr(text: str, prog: Program, res: Resolver, where: Where | None = None) -> int:
+    """Parse ``text`` and emit its nodes into ``prog``; return the root node index.
+
+    ``where(offset)`` gives the YAML place of a character of ``text.strip()``: new nodes carry
+    the place of the expression, calls (tables, polynomials, functions) the place of the call.
+    """
     import sys
 
     tree = parse(text)
     old = sys.getrecursionlimit()
     sys.setrecursionlimit(max(old, _DEPTH))
     try:
-        return _Emitter(prog, res).emit(tree)
+        with prog.at(where(0) if where else None):
+            return _Emitter(prog, res, where).emit(tree)
     except RecursionError:
         raise ExprError("expression is nested too deeply (split it into variables)", 0, "too_deep") from None
     finally:
@@ -87,9 +98,10 @@ def compile_expr(text: str, prog: Program, res: Resolver) -> int:
 
 
 class _Emitter:
-    def __init__(self, prog: Program, res: Resolver):
+    def __init__(self, prog: Program, res: Resolver, where: Where | None = None):
         self.p = prog
         self.r = res
+        self.where = where
 
     def emit(self, n: ast.expr) -> int:
         p = self.p
@@ -135,7 +147,10 @@ class _Emitter:
         if isinstance(n, ast.IfExp):
             return p.op("where", self.emit(n.test), self.emit(n.body), self.emit(n.orelse))
         if isinstance(n, ast.Call):
-            return self.call(n)
+            if self.where is None:
+                return self.call(n)
+            with p.at(self.where(n.col_offset)):
+                return self.call(n)
         raise ExprError(f"'{ast.unparse(n)}' is not allowed in an expression", getattr(n, "col_offset", 0),
                         "syntax")
 
@@ -156,21 +171,15 @@ class _Emitter:
             if not ok:
                 raise ExprError(f"{f}() takes {m} argument{'s' if m != 1 else ''}, got {k}", n.col_offset, "arity")
 
-        if f in FUNCS_1:
-            need(1)
-            return p.op(f, *args)
-        if f in ("atan2",):
-            need(2)
-            return p.op(f, *args)
         if f in ("min", "max"):
             need(">=2")
             acc = args[0]
             for a in args[1:]:
                 acc = p.op(f, acc, a)
             return acc
-        if f == "where":
-            need(3)
-            return p.op("where", *args)
+        if f in OP_FUNCS:
+            need(OP_FUNCS[f].arity)
+            return p.op(OP_FUNCS[f].name, *args)
         if f == "clip":
             need(3)
             return p.op("min", p.op("max", args[0], args[1]), args[2])
@@ -202,5 +211,3 @@ class _Emitter:
 def eval_arity(spec: str, k: int) -> bool:
     return k >= int(spec[2:])
 
-
-assert set(FUNCS_1) <= set(OPS)

@@ -9,7 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
-from acdef.dynamics.integrate import integrate
+from acdef.backends.protocol import Backend
+from acdef.dynamics.integrate import control_function, integrate
 from acdef.dynamics.plant import Plant
 from acdef.io.atomic import atomic_write
 
@@ -31,28 +32,15 @@ class Trajectory:
         return names, data
 
 
-def control_function(t: np.ndarray, U: np.ndarray):
-    """u(t) by linear interpolation of the samples (held beyond the ends)."""
-    def u_of_t(tt: float) -> np.ndarray:
-        k = np.searchsorted(t, tt, side="right") - 1
-        if k < 0:
-            return U[0]
-        if k >= len(t) - 1:
-            return U[-1]
-        f = (tt - t[k]) / (t[k + 1] - t[k])
-        return U[k] if f <= 1e-12 else U[k] + f * (U[k + 1] - U[k])
-    return u_of_t
-
-
 def simulate(plant: Plant, x0: np.ndarray, t: np.ndarray, U: np.ndarray, method: str = "rk2",
              deriv=None) -> Trajectory:
     """Integrate from ``x0`` with controls ``U`` (one row per time in ``t``), saturated to limits.
 
-    ``deriv`` replaces the interpreter: a function f(x, u), or a generated back end whose
-    ``integrate(x0, t, U, method)`` runs the whole trajectory.
+    ``deriv`` replaces the interpreter: a function f(x, u), or a :class:`~acdef.backends.protocol.Backend`
+    whose ``integrate(x0, t, U, method)`` runs the whole trajectory.
     """
     U = plant.saturate(np.asarray(U, dtype=float))
-    if hasattr(deriv, "integrate"):  # a generated back end steps the whole trajectory itself
+    if isinstance(deriv, Backend):  # a back end steps the whole trajectory itself
         X = deriv.integrate(np.asarray(x0, dtype=float), t, U, method)
     else:
         X = integrate(deriv or plant.deriv, np.asarray(x0, dtype=float), t, control_function(t, U), method)

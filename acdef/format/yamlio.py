@@ -50,6 +50,9 @@ class Located:
             return self.where(loc)
         line, col = start
         lines = self.lines
+        if line < len(lines) and lines[line - 1][col - 1:col] in ("|", ">"):  # block scalar: text on the next line
+            line += 1
+            col = len(lines[line - 1]) - len(lines[line - 1].lstrip()) + 1
         while line <= len(lines):
             text = lines[line - 1]
             seg = len(text.rstrip()) - (col - 1)

@@ -4,38 +4,67 @@ This is the single contract between the front end (YAML + expressions + the 6-DO
 equations) and every back end (interpreter, NumPy and C code generators).  Nodes are
 hash-consed, so a sub-expression used twice (e.g. ``qbar``) is one node.
 
-Node kinds
-----------
-``const``  value                         a float
-``input``  name                          an element of x, u or an override
-``op``     op, args                      see :data:`OPS` (arity in the table)
-``table``  table index, args             multilinear interpolation in ``Program.tables[i]``
+Node kinds (:class:`Kind`)
+--------------------------
+``const``  ``value``                  a float
+``input``  ``name``                   an element of x, u or an override
+``op``     ``op``, ``args``           an op of :data:`acdef.ir.ops.REGISTRY`
+``table``  ``table``, ``args``        multilinear interpolation in ``Program.tables[table]``
+
+Every node may carry ``loc``, the YAML place (file, line, col) it was compiled from; it takes
+no part in equality, so the first place a shared sub-expression was written wins.
 """
 
 from __future__ import annotations
 
-import math
+import enum
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
-#: op name -> arity (None = variadic >= 1)
-OPS: dict[str, int | None] = {
-    "add": 2, "sub": 2, "mul": 2, "div": 2, "pow": 2, "neg": 1,
-    "lt": 2, "le": 2, "gt": 2, "ge": 2, "eq": 2, "ne": 2,
-    "and": 2, "or": 2, "not": 1, "where": 3,
-    "abs": 1, "sign": 1, "min": 2, "max": 2, "sqrt": 1, "exp": 1, "log": 1, "log10": 1,
-    "sin": 1, "cos": 1, "tan": 1, "asin": 1, "acos": 1, "atan": 1, "atan2": 2,
-    "floor": 1, "ceil": 1,
-}
+from acdef.ir.ops import DEG, OPS, REGISTRY
+
+
+class Kind(str, enum.Enum):
+    """What a node is; compares equal to its value (``Kind.OP == "op"``)."""
+
+    CONST = "const"
+    INPUT = "input"
+    OP = "op"
+    TABLE = "table"
+
+    def __str__(self) -> str:
+        return self.value
+
+
+@dataclass(frozen=True)
+class SourceLoc:
+    """A place in a YAML file: 1-based line and column."""
+
+    file: str
+    line: int
+    col: int
+
+    def __str__(self) -> str:
+        """``name.yaml:line:col`` (the file's name only, so that messages and generated code do
+        not depend on the directory the model was read from)."""
+        return f"{Path(self.file).name}:{self.line}:{self.col}"
 
 
 @dataclass(frozen=True)
 class Node:
-    kind: str  # "const" | "input" | "op" | "table"
-    op: str = ""  # op name, input name, or "" for const
+    """One IR node; only the fields of its ``kind`` are set (see the module docstring)."""
+
+    kind: Kind
     args: tuple[int, ...] = ()
-    value: float = 0.0  # const value, or table index for "table"
+    op: str = ""  # op nodes: the registry name
+    name: str = ""  # input nodes: the input name
+    table: int = -1  # table nodes: index into Program.tables
+    value: float = 0.0  # const nodes
+    loc: SourceLoc | None = field(default=None, compare=False, hash=False)
 
 
 @dataclass
@@ -59,11 +88,23 @@ class Program:
     outputs: dict[str, int] = field(default_factory=dict)
     tables: list[TableData] = field(default_factory=list)
     _index: dict[Node, int] = field(default_factory=dict, repr=False)
+    _locs: list[SourceLoc | None] = field(default_factory=list, repr=False)
 
     # -- construction -------------------------------------------------------
+    @contextmanager
+    def at(self, loc: SourceLoc | None) -> Iterator[None]:
+        """Nodes created inside the block carry ``loc`` (unless an inner block names another)."""
+        self._locs.append(loc)
+        try:
+            yield
+        finally:
+            self._locs.pop()
+
     def add(self, node: Node) -> int:
         i = self._index.get(node)
         if i is None:
+            if node.loc is None and self._locs and self._locs[-1] is not None:
+                node = Node(node.kind, node.args, node.op, node.name, node.table, node.value, self._locs[-1])
             i = len(self.nodes)
             self.nodes.append(node)
             self._index[node] = i
@@ -73,29 +114,30 @@ class Program:
         v = float(v)
         if v == 0.0:
             v = 0.0  # fold -0.0 into one node
-        return self.add(Node("const", value=v))
+        return self.add(Node(Kind.CONST, value=v))
 
     def input(self, name: str) -> int:
         if name not in self.inputs:
             raise KeyError(name)
-        return self.add(Node("input", op=name))
+        return self.add(Node(Kind.INPUT, name=name))
 
     def op(self, name: str, *args: int) -> int:
         arity = OPS[name]
-        if arity is not None and len(args) != arity:
+        if len(args) != arity:
             raise ValueError(f"{name} takes {arity} arguments, got {len(args)}")
         vals = [self.nodes[a] for a in args]
-        if all(v.kind == "const" for v in vals):  # constant folding, exact in float64
-            from acdef.backends.interp import scalar_op
-
+        if all(v.kind == Kind.CONST for v in vals):  # constant folding, exact in float64
             try:
-                return self.const(scalar_op(name, *(v.value for v in vals)))
+                return self.const(float(REGISTRY[name].scalar(*(v.value for v in vals))))
             except (ValueError, ZeroDivisionError, OverflowError):
                 pass
-        return self.add(Node("op", op=name, args=tuple(args)))
+        return self.add(Node(Kind.OP, tuple(args), op=name))
 
-    def table(self, index: int, *args: int) -> int:
-        return self.add(Node("table", args=tuple(args), value=float(index)))
+    def table_call(self, index: int, *args: int) -> int:
+        """Look-up in ``tables[index]`` at the argument nodes (one per axis)."""
+        return self.add(Node(Kind.TABLE, tuple(args), table=index))
+
+    table = table_call  # the builders' name for it
 
     # -- helpers for builders ------------------------------------------------
     def sum(self, *args: int) -> int:
@@ -123,10 +165,47 @@ class Program:
                 stack.extend(self.nodes[i].args)
         return need
 
+    # -- text ----------------------------------------------------------------
+    def node_text(self, i: int) -> str:
+        """The right-hand side of node ``i``: ``mul %3 %7``, ``input alpha``, ``table CX(%1, %2)``."""
+        n = self.nodes[i]
+        if n.kind == Kind.CONST:
+            return f"const {n.value!r}"
+        if n.kind == Kind.INPUT:
+            return f"input {n.name}"
+        args = " ".join(f"%{a}" for a in n.args)
+        if n.kind == Kind.TABLE:
+            return f"table {self.tables[n.table].name} {args}"
+        return f"{n.op} {args}"
+
+    def text(self, locations: bool = False) -> str:
+        """The program, one line per node: ``%12 = mul %3 %7  # qbar`` (the outputs it is named)."""
+        names: dict[int, list[str]] = {}
+        for k, i in self.outputs.items():
+            names.setdefault(i, []).append(k)
+        width = len(str(len(self.nodes) - 1)) + 1
+        lines = [f"# inputs: {', '.join(self.inputs)}"]
+        for k, t in enumerate(self.tables):
+            shape = "x".join(str(len(b)) for b in t.breakpoints)
+            lines.append(f"# table {k}: {t.name} [{shape}] extrapolate {'/'.join(t.extrapolate)}")
+        for i in range(len(self.nodes)):
+            line = f"{'%' + str(i):>{width}} = {self.node_text(i)}"
+            notes = list(names.get(i, []))
+            loc = self.nodes[i].loc
+            if locations and loc is not None:
+                notes.append(f"@ {loc}")
+            if notes:
+                line += "  # " + ", ".join(notes)
+            lines.append(line)
+        return "\n".join(lines) + "\n"
+
+    def __str__(self) -> str:
+        return self.text()
+
 
 def is_const(prog: Program, i: int, value: float | None = None) -> bool:
     n = prog.nodes[i]
-    return n.kind == "const" and (value is None or n.value == value)
+    return n.kind == Kind.CONST and (value is None or n.value == value)
 
 
-DEG = 180.0 / math.pi
+__all__ = ["DEG", "OPS", "Kind", "Node", "Program", "SourceLoc", "TableData", "is_const"]

@@ -1,0 +1,236 @@
+"""What the NumPy and C generators share below the program level: literals, parentheses and
+the straight-line walk, table look-ups included.  A target subclasses :class:`BodyEmitter`
+and only spells statements (declarations, element access, the interval search, clamping and
+the ``extrapolate: error`` check).
+"""
+
+from __future__ import annotations
+
+import math
+
+from acdef.backends.lower import Axis, Lowered, Namer, TableInfo
+from acdef.ir import REGISTRY, Kind
+from acdef.ir.ops import ATOM, Spelling
+
+
+def float_literal(v: float, nan: str, inf: str) -> str:
+    """A literal that reads back as exactly ``v`` in Python and in C: the shortest round-trip
+    ``repr`` (``0.5``, ``1e-05``, ``1e+16``), negatives parenthesised, ``nan``/``inf`` spelled
+    by the target."""
+    v = float(v)
+    if math.isnan(v):
+        return nan
+    if math.isinf(v):
+        return inf if v > 0 else f"(-{inf})"
+    s = repr(v)
+    return f"({s})" if s.startswith("-") else s
+
+
+def strip_parens(e: str) -> str:
+    """Drop one pair of outer parentheses if they enclose the whole expression."""
+    if e.startswith("(") and e.endswith(")"):
+        depth = 0
+        for k, ch in enumerate(e):
+            depth += ch == "("
+            depth -= ch == ")"
+            if depth == 0 and k < len(e) - 1:
+                return e
+        return e[1:-1]
+    return e
+
+
+class BodyEmitter:
+    """Straight-line code for one set of roots, shared by the NumPy and C generators.
+
+    Walks the lowered IR in order: inputs are loaded once, every op becomes an inline
+    expression (short, used once) or a named local, spelled from the op registry with only
+    the parentheses precedence needs; a table look-up follows one plan (shared interval
+    search per (breakpoints, argument), flat index, corners blended innermost axis first,
+    in the association order of :func:`acdef.backends.interp.table_array`).
+    """
+
+    TRUE, FALSE, NONZERO = "1", "0", "({} != 0.0)"
+    BOOL_TO_FLOAT = "({} ? 1.0 : 0.0)"
+    NAN, INF = "NAN", "INFINITY"
+    CORNER = "c"  # prefix of the corner temporaries of a table blend
+    INLINE_LIMIT = 80  # longest expression written inside its single user
+
+    def __init__(self, low: Lowered, roots: list[int]):
+        self.low = low
+        self.prog = low.prog
+        self.lines: list[str] = []
+        self.rep: dict[int, str] = {}  # node -> float-valued expression
+        self.prec: dict[int, int] = {}  # node -> precedence of rep (absent: ATOM)
+        self.brep: dict[int, str] = {}  # node -> bool-valued expression (inlined comparisons)
+        self.done_axes: set[int] = set()
+        self.done_clamp: set[int] = set()
+        self.kvars: dict[tuple[tuple[str, ...], tuple[int, ...]], str] = {}
+        self.namer = Namer(set(low.namer.taken))
+        self._emit(roots)
+
+    # -- target syntax ---------------------------------------------------------------------
+    def spelling(self, op: str) -> Spelling:
+        raise NotImplementedError
+
+    def load(self, name: str, k: int) -> str:
+        """Statement binding ``name`` to program input ``k``."""
+        raise NotImplementedError
+
+    def assign(self, name: str, expr: str) -> str:
+        """Statement binding the float ``name`` to ``expr``."""
+        raise NotImplementedError
+
+    def assign_int(self, name: str, expr: str) -> str:
+        """Statement binding the integer ``name`` to ``expr``."""
+        raise NotImplementedError
+
+    def comment(self, text: str) -> str:
+        raise NotImplementedError
+
+    def search(self, ax: Axis, x: str) -> str:
+        """Expression: the interval index of ``x`` on the axis's breakpoints."""
+        raise NotImplementedError
+
+    def element(self, array: str, index: str) -> str:
+        raise NotImplementedError
+
+    def clamp01(self, f: str) -> str:
+        raise NotImplementedError
+
+    def offset(self, kv: str, off: int) -> str:
+        """Index expression ``kv + off``."""
+        return f"{kv} + {off}"
+
+    def range_check(self, info: TableInfo, site: int, axis: int, x: str) -> None:
+        """Emit what happens for an ``extrapolate: error`` axis (called as the axis is computed)."""
+
+    def finish_table(self, i: int, info: TableInfo, result: str, corners: list[str]) -> None:
+        """Emit the corner statements and the table's value ``result`` into ``low.var(i)``."""
+        self.lines += corners
+        self.lines.append(self.assign(self.low.var(i), result))
+
+    # -- shared ------------------------------------------------------------------------------
+    def lit(self, v: float) -> str:
+        return float_literal(v, self.NAN, self.INF)
+
+    def f(self, i: int) -> str:
+        n = self.prog.nodes[i]
+        if n.kind == Kind.CONST:
+            return self.lit(n.value)
+        return self.rep[i]
+
+    def b(self, i: int) -> str:
+        if i in self.brep:
+            return self.brep[i]
+        n = self.prog.nodes[i]
+        if n.kind == Kind.CONST:
+            return self.TRUE if n.value != 0 else self.FALSE
+        return self.NONZERO.format(self.rep[i])
+
+    def spell(self, sp: Spelling, args: tuple[int, ...]) -> tuple[str, str | None, int]:
+        """(float expression, bool expression or None, precedence) of an op on these nodes.
+
+        An argument is parenthesised when it binds more loosely than the operator needs: the
+        left operand of a binary operator may be at the operator's own level (left
+        association), every other operand must bind tighter.
+        """
+        fl = []
+        for k, j in enumerate(args):
+            e = self.f(j)
+            if sp.prec != ATOM:
+                need = sp.prec if (k == 0 and len(args) == 2) else sp.prec + 1
+                if self.prec.get(j, ATOM) < need:
+                    e = f"({e})"
+            fl.append(e)
+        bl = {f"b{k}": self.b(j) for k, j in enumerate(args)} if "{b" in sp.template else {}
+        text = sp.template.format(*fl, **bl)
+        if sp.boolean:
+            return self.BOOL_TO_FLOAT.format(text), text, ATOM
+        return text, None, sp.prec
+
+    def _emit(self, roots: list[int]) -> None:
+        low, prog = self.low, self.prog
+        for i in low.order(roots):
+            n = prog.nodes[i]
+            if n.kind == Kind.INPUT:
+                self.rep[i] = low.var(i)
+                self.lines.append(self.load(low.var(i), prog.inputs.index(n.name)))
+                continue
+            if n.kind == Kind.TABLE:
+                self._table(i)
+                continue
+            if i in low.alias:  # where(const, a, b) or x * 1.0: the value of one argument
+                j = low.alias[i]
+                fexpr, bexpr, prec = self.f(j), self.brep.get(j), self.prec.get(j, ATOM)
+            else:
+                fexpr, bexpr, prec = self.spell(self.spelling(n.op), n.args)
+            if low.inlinable(i) and len(fexpr) <= self.INLINE_LIMIT:
+                self.rep[i] = fexpr
+                if prec != ATOM:
+                    self.prec[i] = prec
+                if bexpr is not None:
+                    self.brep[i] = bexpr
+            else:
+                name = low.var(i)
+                self.lines.append(self.assign(name, strip_parens(fexpr)))
+                self.rep[i] = name
+
+    def _table(self, i: int) -> None:
+        low, prog = self.low, self.prog
+        n = prog.nodes[i]
+        info = low.tables[n.table]
+        t = info.data
+        axes = low.table_axes[i]
+        name = low.var(i)
+        self.lines.append(self.comment(f"{name} = {t.name}({', '.join(self.f(a) for a in n.args)})"))
+        site = low.error_sites.index(i) if "error" in t.extrapolate else -1
+        fr = []
+        for k, ax in enumerate(axes):
+            x = self.f(ax.arg)
+            bs = ax.bp
+            if id(ax) not in self.done_axes:
+                self.done_axes.add(id(ax))
+                self.lines.append(self.assign_int(ax.index_var, self.search(ax, x)))
+                self.lines.append(self.assign(ax.frac_var, f"({x} - {self.element(bs.ident, ax.index_var)})"
+                                                           f" / {self.element(bs.ident + '_D', ax.index_var)}"))
+            mode = t.extrapolate[k]
+            if mode == "clamp":
+                if id(ax) not in self.done_clamp:
+                    self.done_clamp.add(id(ax))
+                    self.lines.append(self.assign(ax.clamp_var, self.clamp01(ax.frac_var)))
+                fr.append(ax.clamp_var)
+            else:
+                fr.append(ax.frac_var)
+                if mode == "error":
+                    self.range_check(info, site, k, x)
+        strides = info.strides
+        d = len(axes)
+        if d == 1:
+            kv = axes[0].index_var
+        else:
+            key = (tuple(ax.index_var for ax in axes), tuple(strides))
+            kv = self.kvars.get(key, "")
+            if not kv:
+                kv = self.kvars[key] = self.namer("k_" + "_".join(ax.index_var[2:] for ax in axes))
+                terms = [f"{ax.index_var} * {s}" if s != 1 else ax.index_var for ax, s in zip(axes, strides)]
+                self.lines.append(self.assign_int(kv, " + ".join(terms)))
+        V, D = info.ident, f"{info.ident}_D"
+        corners: list[str] = []
+        counter = [0]
+
+        def blend(level: int, off: int) -> str:
+            if level == d - 1:
+                ix = kv if off == 0 else self.offset(kv, off)
+                return f"{self.element(V, ix)} + {fr[level]} * {self.element(D, ix)}"
+            names = []
+            for o in (off, off + strides[level]):  # both corners once, as table_array's lo / hi
+                e = blend(level + 1, o)
+                c = f"{self.CORNER}{counter[0]}"
+                counter[0] += 1
+                corners.append(self.assign(c, e))
+                names.append(c)
+            lo, hi = names
+            return f"{lo} + {fr[level]} * ({hi} - {lo})"
+
+        self.finish_table(i, info, blend(0, 0), corners)
+        self.rep[i] = name
