@@ -26,10 +26,15 @@ def test_atmosphere_eq12(mini_yaml, h):
     assert out["qbar"] == pytest.approx(0.5 * rho_ref(h) * 600.0**2, rel=1e-14)
 
 
-def test_sea_level_density_and_mach():
-    # eq. (12) at h = 0: rho = 0.002377 slug/ft^3, a = sqrt(1.4*1716.3*519) = 1116.7 ft/s
-    assert rho_ref(0) == 0.002377
-    assert math.sqrt(1.4 * 1716.3 * 519) == pytest.approx(1116.72, abs=0.01)
+def test_sea_level_density_and_mach(mini_yaml):
+    # eq. (12) at h = 0: rho = 0.002377 slug/ft^3, a = sqrt(1.4*1716.3*519) = 1116.7 ft/s (the model's numbers)
+    pl = Plant.load(mini_yaml)
+    x = pl.default_x()
+    x[0], x[11] = 1116.72, 0.0
+    out = pl.evaluate(x, pl.default_u())
+    assert out["rho"] == 0.002377
+    assert out["mach"] == pytest.approx(1.0, abs=1e-5)
+    assert out["qbar"] == pytest.approx(0.5 * 0.002377 * 1116.72**2, rel=1e-14)
 
 
 def reference_xdot(x, c, T, ac):

@@ -42,7 +42,9 @@ def test_methods_are_data():
 
 def test_batch_equals_single():
     t = np.arange(0, 1.0, 0.01)
-    u = lambda tt: np.array([np.cos(tt)])
+    def u(tt):
+        return np.array([np.cos(tt)])
+
     single = integrate(f, np.array([1.0, 0.0]), t, u, "rk4")
     batch = integrate(f, np.array([[1.0, 0.0], [1.0, 0.0]]), t, lambda tt: np.array([[np.cos(tt)]] * 2), "rk4")
     np.testing.assert_array_equal(batch[:, 0], single)

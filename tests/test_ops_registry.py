@@ -75,14 +75,14 @@ def test_generated_spellings_cover_every_op():
 
 
 def test_expression_functions_come_from_the_registry():
-    assert expr.FUNCS == set(BUILTIN_FUNCS)
+    assert set(BUILTIN_FUNCS) == expr.FUNCS
     assert set(OP_FUNCS) <= set(REGISTRY)
     assert not set(SUGAR_FUNCS) & set(REGISTRY)
     # every function the language names compiles (to registry ops only)
     for f in sorted(expr.FUNCS):
         k = {"piecewise": 3, "clip": 3}.get(f, OP_FUNCS[f].arity if f in OP_FUNCS else 1)
         p = Program(["x"])
-        res = expr.Resolver(lambda n: p.input(n) if n == "x" else None, lambda n, a: None, lambda: ["x"])
+        res = expr.Resolver(lambda n, p=p: p.input(n) if n == "x" else None, lambda n, a: None, lambda: ["x"])
         expr.compile_expr(f"{f}({', '.join(['x'] * k)})", p, res)
         assert all(n.op in REGISTRY for n in p.nodes if n.kind == "op"), f
 

@@ -917,7 +917,7 @@ def deps(pl: Plant, output: str) -> set[str]:
     """Program inputs (states, controls) an output depends on, by walking the IR graph."""
     prog = pl.program
     used = prog.used([prog.outputs[output]])
-    return {n.op for i, n in enumerate(prog.nodes) if used[i] and n.kind == "input"}
+    return {n.name for i, n in enumerate(prog.nodes) if used[i] and n.kind == "input"}
 
 
 def b2v(pl: Plant, vt: float) -> float:

@@ -107,17 +107,13 @@ class _CBody(BodyEmitter):
             self.helpers.add(sp.helper)
         return sp
 
+    ASSIGN = "const double {0} = {1};"
+    ASSIGN_INT = "const int {0} = {1};"
+    COMMENT = "/* {0} */"
+    CLAMP01 = "{0} < 0.0 ? 0.0 : ({0} > 1.0 ? 1.0 : {0})"
+
     def load(self, name: str, k: int) -> str:
         return f"const double {name} = {self.input_expr(k)};"
-
-    def assign(self, name: str, expr: str) -> str:
-        return f"const double {name} = {expr};"
-
-    def assign_int(self, name: str, expr: str) -> str:
-        return f"const int {name} = {expr};"
-
-    def comment(self, text: str) -> str:
-        return "/* " + comment(text) + " */"
 
     def search(self, ax: Axis, x: str) -> str:
         bs = ax.bp
@@ -127,12 +123,6 @@ class _CBody(BodyEmitter):
             return f"find_uniform({bs.ident}, {bs.n}, {lit(uni[0])}, {lit(uni[1])}, {x})"
         self.helpers.add("find_bisect")
         return f"find_bisect({bs.ident}, {bs.n}, {x})"
-
-    def element(self, array: str, index: str) -> str:
-        return f"{array}[{index}]"
-
-    def clamp01(self, f: str) -> str:
-        return f"{f} < 0.0 ? 0.0 : ({f} > 1.0 ? 1.0 : {f})"
 
     def finish_table(self, i: int, info: TableInfo, result: str, corners: list[str]) -> None:
         """As the interpreter's scalar mode, axis by axis: a NaN argument gives NaN (and stops the
@@ -188,7 +178,10 @@ def _integrators(P: str, nx: int, nu: int) -> list[str]:
                 row = list(m.a[i]) if i < len(m.a) else []
                 row = row + [0.0] * (smax - len(row))
                 rows.append("{" + ", ".join(lit(v) for v in row) + "}")
-            pad = lambda v: list(v) + [0.0] * (smax - len(v))  # noqa: E731
+
+            def pad(v: tuple[float, ...]) -> list[float]:
+                return list(v) + [0.0] * (smax - len(v))
+
             L.append(f"    /* {name} */ {{{len(m.c)}, {{{', '.join(rows)}}},")
             L.append(f"        {{{', '.join(lit(v) for v in pad(m.b))}}}, {{{', '.join(lit(v) for v in pad(m.c))}}}}},")
         else:
@@ -442,12 +435,14 @@ def generate(spec: ModelSpec) -> tuple[str, str]:
     S += ["/* -- state derivative ------------------------------------------------------------------- */",
           "static int xdot_impl(const double *x, const double *u, double *xdot)", "{", "    (void)x;", "    (void)u;"]
     S += ["    " + ln for ln in xb.lines]
-    S += [f"    xdot[{k}] = {strip_parens(xb.f(r))}; /* {comment(spec.xdot_names[k])} */" for k, r in enumerate(xdot_roots)]
+    S += [f"    xdot[{k}] = {strip_parens(xb.f(r))}; /* {comment(spec.xdot_names[k])} */"
+          for k, r in enumerate(xdot_roots)]
     S += ["    return 0;", "}", "",
           "/* -- every named output ----------------------------------------------------------------- */",
           "static int eval_impl(const double *in, double *out)", "{", "    (void)in;"]
     S += ["    " + ln for ln in eb.lines]
-    S += [f"    out[{k}] = {strip_parens(eb.f(r))}; /* {comment(name)} */" for k, (name, r) in enumerate(prog.outputs.items())]
+    S += [f"    out[{k}] = {strip_parens(eb.f(r))}; /* {comment(name)} */"
+          for k, (name, r) in enumerate(prog.outputs.items())]
     S += ["    return 0;", "}", "", f"""int {P}_deriv(const double *x, const double *u, double *xdot)
 {{
     return xdot_impl(x, u, xdot);

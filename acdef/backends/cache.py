@@ -23,8 +23,8 @@ import subprocess
 import sys
 import tempfile
 import types
-from pathlib import Path
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -130,6 +130,8 @@ def load_numpy_module(spec: ModelSpec) -> types.ModuleType:
             path.parent.mkdir(parents=True, exist_ok=True)
             atomic_write(path, source.encode("utf-8"))
         ms = importlib.util.spec_from_file_location(modname, path)
+        if ms is None or ms.loader is None:
+            raise OSError(f"cannot import {path}")
         mod = importlib.util.module_from_spec(ms)
         ms.loader.exec_module(mod)
     except OSError:  # unwritable cache: run from memory
@@ -209,7 +211,7 @@ class CBackend(Backend):
         P = f"acdef_{self.spec.stem}"
         size = ctypes.c_size_t
 
-        def fn(name, *argtypes):
+        def fn(name: str, *argtypes: Any) -> Any:
             f = getattr(lib, f"{P}_{name}")
             f.argtypes = list(argtypes)
             f.restype = ctypes.c_int
@@ -228,7 +230,7 @@ class CBackend(Backend):
         if status:
             raise EvaluationError(_error_message(self.spec, status))
 
-    def deriv(self, x, u) -> np.ndarray:
+    def deriv(self, x: Any, u: Any) -> np.ndarray:
         """State derivative f(x, u) for one state (n,) or a batch (..., n)."""
         x, u = self._check_xu(x, u)
         if x.ndim == 1 and u.ndim == 1:
@@ -245,7 +247,7 @@ class CBackend(Backend):
         self._check(self._deriv_n(N, X.ctypes.data, U.ctypes.data, out.ctypes.data))
         return out.reshape(shape + (self.n,))
 
-    def evaluate_all(self, values: list) -> np.ndarray:
+    def evaluate_all(self, values: list[Any]) -> np.ndarray:
         """Every output (program order) from one value per input; shape (..., n_outputs)."""
         arrs = [np.asarray(v, dtype=float) for v in values]
         shape = np.broadcast_shapes(*[a.shape for a in arrs]) if arrs else ()
@@ -257,27 +259,28 @@ class CBackend(Backend):
         self._check(self._eval_n(N, IN.ctypes.data, out.ctypes.data))
         return out.reshape(shape + (out.shape[1],))
 
-    def run(self, values: list) -> list:
+    def run(self, values: list[Any]) -> list[Any]:
         """One value (float or array) per program input -> the outputs in ``output_names`` order."""
         scalar = all(isinstance(v, float) for v in values)
+        cols: list[int]
         if self._xdot_only:
             x = np.stack(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values[:self.n]]), axis=-1)
             u = np.stack(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values[self.n:]]), axis=-1)
             r = self.deriv(x, u)
-            cols = range(self.n)
+            cols = list(range(self.n))
         else:
             r = self.evaluate_all(values)
             cols = self._cols
         return [float(r[..., c]) if scalar else r[..., c] for c in cols]
 
-    def outputs(self, x, u, names: list[str] | None = None) -> dict[str, np.ndarray]:
+    def outputs(self, x: Any, u: Any, names: list[str] | None = None) -> dict[str, np.ndarray]:
         x, u = self._check_xu(x, u)
         values = [x[..., i] for i in range(self.n)] + [u[..., j] for j in range(self.m)]
         r = self.evaluate_all(values)
         allnames = list(self.spec.program.outputs)
         return {k: r[..., allnames.index(k)] for k in (allnames if names is None else names)}
 
-    def integrate(self, x0, t, U, method: str = "rk2") -> np.ndarray:
+    def integrate(self, x0: Any, t: Any, U: Any, method: str = "rk2") -> np.ndarray:
         """Whole trajectory in C: states at every time in ``t``, shape (len(t),) + x0.shape.
 
         ``U`` has one row of controls per time; they are saturated to the control limits and

@@ -9,7 +9,8 @@ from __future__ import annotations
 import math
 
 from acdef.backends.lower import Axis, Lowered, Namer, TableInfo
-from acdef.ir import REGISTRY, Kind
+from acdef.backends.text import comment
+from acdef.ir import Kind
 from acdef.ir.ops import ATOM, Spelling
 
 
@@ -68,34 +69,30 @@ class BodyEmitter:
         self.namer = Namer(set(low.namer.taken))
         self._emit(roots)
 
-    # -- target syntax ---------------------------------------------------------------------
+    # -- target syntax: templates ({0}, {1}: see each) and three methods ---------------------
+    ASSIGN = "{0} = {1}"  # bind the float variable {0} to {1}
+    ASSIGN_INT = "{0} = {1}"  # bind the integer variable {0} to {1}
+    COMMENT = "# {0}"  # a one-line comment ({0} already made safe by acdef.backends.text.comment)
+    ELEMENT = "{0}[{1}]"  # element {1} of the array named {0}
+    CLAMP01 = "min(max({0}, 0.0), 1.0)"  # {0} clipped to [0, 1]
+
     def spelling(self, op: str) -> Spelling:
+        """How this target writes the registry op ``op``."""
         raise NotImplementedError
 
     def load(self, name: str, k: int) -> str:
         """Statement binding ``name`` to program input ``k``."""
         raise NotImplementedError
 
-    def assign(self, name: str, expr: str) -> str:
-        """Statement binding the float ``name`` to ``expr``."""
-        raise NotImplementedError
-
-    def assign_int(self, name: str, expr: str) -> str:
-        """Statement binding the integer ``name`` to ``expr``."""
-        raise NotImplementedError
-
-    def comment(self, text: str) -> str:
-        raise NotImplementedError
-
     def search(self, ax: Axis, x: str) -> str:
         """Expression: the interval index of ``x`` on the axis's breakpoints."""
         raise NotImplementedError
 
-    def element(self, array: str, index: str) -> str:
-        raise NotImplementedError
+    def assign(self, name: str, expr: str) -> str:
+        return self.ASSIGN.format(name, expr)
 
-    def clamp01(self, f: str) -> str:
-        raise NotImplementedError
+    def comment(self, text: str) -> str:
+        return self.COMMENT.format(comment(text))
 
     def offset(self, kv: str, off: int) -> str:
         """Index expression ``kv + off``."""
@@ -190,14 +187,14 @@ class BodyEmitter:
             bs = ax.bp
             if id(ax) not in self.done_axes:
                 self.done_axes.add(id(ax))
-                self.lines.append(self.assign_int(ax.index_var, self.search(ax, x)))
-                self.lines.append(self.assign(ax.frac_var, f"({x} - {self.element(bs.ident, ax.index_var)})"
-                                                           f" / {self.element(bs.ident + '_D', ax.index_var)}"))
+                self.lines.append(self.ASSIGN_INT.format(ax.index_var, self.search(ax, x)))
+                self.lines.append(self.assign(ax.frac_var, f"({x} - {self.ELEMENT.format(bs.ident, ax.index_var)})"
+                                                           f" / {self.ELEMENT.format(bs.ident + '_D', ax.index_var)}"))
             mode = t.extrapolate[k]
             if mode == "clamp":
                 if id(ax) not in self.done_clamp:
                     self.done_clamp.add(id(ax))
-                    self.lines.append(self.assign(ax.clamp_var, self.clamp01(ax.frac_var)))
+                    self.lines.append(self.assign(ax.clamp_var, self.CLAMP01.format(ax.frac_var)))
                 fr.append(ax.clamp_var)
             else:
                 fr.append(ax.frac_var)
@@ -213,7 +210,7 @@ class BodyEmitter:
             if not kv:
                 kv = self.kvars[key] = self.namer("k_" + "_".join(ax.index_var[2:] for ax in axes))
                 terms = [f"{ax.index_var} * {s}" if s != 1 else ax.index_var for ax, s in zip(axes, strides)]
-                self.lines.append(self.assign_int(kv, " + ".join(terms)))
+                self.lines.append(self.ASSIGN_INT.format(kv, " + ".join(terms)))
         V, D = info.ident, f"{info.ident}_D"
         corners: list[str] = []
         counter = [0]
@@ -221,7 +218,7 @@ class BodyEmitter:
         def blend(level: int, off: int) -> str:
             if level == d - 1:
                 ix = kv if off == 0 else self.offset(kv, off)
-                return f"{self.element(V, ix)} + {fr[level]} * {self.element(D, ix)}"
+                return f"{self.ELEMENT.format(V, ix)} + {fr[level]} * {self.ELEMENT.format(D, ix)}"
             names = []
             for o in (off, off + strides[level]):  # both corners once, as table_array's lo / hi
                 e = blend(level + 1, o)

@@ -32,7 +32,6 @@ from acdef.errors import EvaluationError
 from acdef.ir import REGISTRY, Kind, Program, TableData
 from acdef.ir.ops import scalar_op
 
-
 # -- tables ---------------------------------------------------------------------------
 
 def _check_range(t: TableData, axis: int, lo_bad: Any, hi_bad: Any) -> None:
@@ -79,7 +78,7 @@ def table_scalar(pt: PreparedTable, xs: list[float]) -> float:
     flat = pt.flat
     if d == 1:
         i, f = idx[0], frac[0]
-        return flat[i] + f * (flat[i + 1] - flat[i])
+        return float(flat[i] + f * (flat[i + 1] - flat[i]))
     if d == 2:
         i, j = idx
         f, g = frac
@@ -90,7 +89,7 @@ def table_scalar(pt: PreparedTable, xs: list[float]) -> float:
         e = flat[(i + 1) * n1 + j + 1]
         lo = a + g * (b - a)
         hi = c + g * (e - c)
-        return lo + f * (hi - lo)
+        return float(lo + f * (hi - lo))
     # general N-D: fold the innermost axis first, as table_array does
     sub = v[tuple(slice(i, i + 2) for i in idx)]
     for f in reversed(frac):

@@ -33,7 +33,7 @@ import numpy as np
 from acdef.ir import Kind, Program, TableData, is_const
 
 #: bump when generated code changes for the same model (part of the cache key)
-GENERATOR_VERSION = "1"
+GENERATOR_VERSION = "2"
 
 #: names never given to a model quantity (language keywords, libm, the generated code's own names)
 RESERVED = set(keyword.kwlist) | {
@@ -148,7 +148,8 @@ class BpSet:
 
     @property
     def diffs(self) -> np.ndarray:
-        return self.values[1:] - self.values[:-1]
+        d: np.ndarray = self.values[1:] - self.values[:-1]
+        return d
 
     @property
     def uniform(self) -> tuple[float, float] | None:

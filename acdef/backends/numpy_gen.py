@@ -49,6 +49,8 @@ class _Body(BodyEmitter):
     BOOL_TO_FLOAT = "{}.astype(_F)"
     NAN, INF = "np.nan", "np.inf"
     CORNER = "_c"
+    ELEMENT = "_{0}.take({1})"
+    CLAMP01 = "np.clip({0}, 0.0, 1.0)"
     INLINE_LIMIT = INLINE_LIMIT
 
     def __init__(self, low: Lowered, roots: list[int]):
@@ -61,22 +63,8 @@ class _Body(BodyEmitter):
     def load(self, name: str, k: int) -> str:
         return f"{name} = v[{k}]"
 
-    def assign(self, name: str, expr: str) -> str:
-        return f"{name} = {expr}"
-
-    assign_int = assign
-
-    def comment(self, text: str) -> str:
-        return "# " + comment(text)
-
     def search(self, ax: Axis, x: str) -> str:
         return f"np.clip(np.searchsorted(_{ax.bp.ident}, {x}, side=\"right\") - 1, 0, {ax.bp.n - 2})"
-
-    def element(self, array: str, index: str) -> str:
-        return f"_{array}.take({index})"
-
-    def clamp01(self, f: str) -> str:
-        return f"np.clip({f}, 0.0, 1.0)"
 
     def offset(self, kv: str, off: int) -> str:
         key = (kv, off)

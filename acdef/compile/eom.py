@@ -9,8 +9,13 @@ engine power levels (percent) and declared states.  h is altitude, positive up.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
 
 from acdef.ir import DEG, Program
+
+if TYPE_CHECKING:
+    from acdef.format.model import Aircraft
 
 #: standard gravity, ft/s^2 (9.80665 m/s^2); F16_inertia.dml gives 20500 lb <-> 637.1595 slug
 G0 = 32.174
@@ -55,7 +60,7 @@ def atmosphere(p: Program, vt: int, h: int) -> dict[str, int]:
     return {"rho": rho, "mach": mach, "qbar": qbar}
 
 
-def derived_quantities(p: Program, env: dict[str, int], ac, over: dict[str, int]) -> dict[str, int]:
+def derived_quantities(p: Program, env: dict[str, int], ac: Aircraft, over: dict[str, int]) -> dict[str, int]:
     """Builtins visible to expressions; names in ``over`` are inputs instead (check cases)."""
     g, m = ac.geometry, ac.mass
     d: dict[str, int] = {}
@@ -101,7 +106,7 @@ BODY_FROM = {
 }
 
 
-def body_force_expressions(keys) -> dict[str, str]:
+def body_force_expressions(keys: Iterable[str]) -> dict[str, str]:
     """Expressions for CX and CZ when a file gives CL+CD or CA+CN (empty for CX+CZ)."""
     for pair, exprs in BODY_FROM.items():
         if pair <= set(keys):
@@ -120,13 +125,23 @@ def inertia_constants(Ix: float, Iy: float, Iz: float, Ixz: float) -> list[float
             (Iz - Ix) / Iy, Ixz / Iy, 1.0 / Iy, ((Ix - Iy) * Ix + Ixz**2) / gam, Ix / gam]
 
 
-def equations_of_motion(p: Program, e: dict[str, int], c: dict[str, int], thrust: int, ac
+def equations_of_motion(p: Program, e: dict[str, int], c: dict[str, int], thrust: int, ac: Aircraft
                         ) -> tuple[list[int], dict[str, int]]:
     """Equations (1), (4)-(10): the 12 rigid-body derivatives and the derived outputs."""
     m = ac.mass
     op, K = p.op, p.const
-    add, sub, mul, div = (lambda a, b: op("add", a, b)), (lambda a, b: op("sub", a, b)), \
-        (lambda a, b: op("mul", a, b)), (lambda a, b: op("div", a, b))
+    def add(a: int, b: int) -> int:
+        return op("add", a, b)
+
+    def sub(a: int, b: int) -> int:
+        return op("sub", a, b)
+
+    def mul(a: int, b: int) -> int:
+        return op("mul", a, b)
+
+    def div(a: int, b: int) -> int:
+        return op("div", a, b)
+
     vt, phi, th, pp, q, r = e["vt"], e["phi"], e["theta_used"], e["p"], e["q"], e["r"]
     u, v, w = e["u"], e["v"], e["w"]
     qS = mul(e["qbar"], e["S"])

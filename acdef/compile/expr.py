@@ -135,15 +135,16 @@ class _Emitter:
             return acc
         if isinstance(n, ast.Compare):
             left = self.emit(n.left)
-            acc = None
+            chain: int | None = None
             for op, right_n in zip(n.ops, n.comparators):
                 if type(op) not in _CMPOPS:
                     raise ExprError("unsupported comparison", n.col_offset, "syntax")
                 right = self.emit(right_n)
                 c = p.op(_CMPOPS[type(op)], left, right)
-                acc = c if acc is None else p.op("and", acc, c)
+                chain = c if chain is None else p.op("and", chain, c)
                 left = right
-            return acc
+            assert chain is not None  # a comparison has at least one operator
+            return chain
         if isinstance(n, ast.IfExp):
             return p.op("where", self.emit(n.test), self.emit(n.body), self.emit(n.orelse))
         if isinstance(n, ast.Call):

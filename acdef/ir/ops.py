@@ -161,7 +161,7 @@ def _cmp(name: str, sym: str, npfn: str, pyop: Callable[[float, float], bool], u
 
 def _fun(name: str, arity: int, scalar: ScalarFn, ufunc: ArrayFn, npname: str, cname: str, mathml: MathML,
          helper_source: str = "", jsname: str | None = None) -> Op:
-    args = ", ".join("{%d}" % k for k in range(arity))
+    args = ", ".join(f"{{{k}}}" for k in range(arity))
     c = Spelling(f"{cname}({args})", helper=cname if helper_source else "", helper_source=helper_source)
     js = Spelling(f"{jsname}({args})") if jsname else None
     return Op(name, arity, scalar, ufunc, Spelling(f"{npname}({args})"), c, mathml, js=js, func=name)

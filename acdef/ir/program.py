@@ -28,16 +28,13 @@ import numpy as np
 from acdef.ir.ops import DEG, OPS, REGISTRY
 
 
-class Kind(str, enum.Enum):
+class Kind(enum.StrEnum):
     """What a node is; compares equal to its value (``Kind.OP == "op"``)."""
 
     CONST = "const"
     INPUT = "input"
     OP = "op"
     TABLE = "table"
-
-    def __str__(self) -> str:
-        return self.value
 
 
 @dataclass(frozen=True)
@@ -185,9 +182,9 @@ class Program:
             names.setdefault(i, []).append(k)
         width = len(str(len(self.nodes) - 1)) + 1
         lines = [f"# inputs: {', '.join(self.inputs)}"]
-        for k, t in enumerate(self.tables):
+        for ti, t in enumerate(self.tables):
             shape = "x".join(str(len(b)) for b in t.breakpoints)
-            lines.append(f"# table {k}: {t.name} [{shape}] extrapolate {'/'.join(t.extrapolate)}")
+            lines.append(f"# table {ti}: {t.name} [{shape}] extrapolate {'/'.join(t.extrapolate)}")
         for i in range(len(self.nodes)):
             line = f"{'%' + str(i):>{width}} = {self.node_text(i)}"
             notes = list(names.get(i, []))

@@ -273,8 +273,8 @@ class Exporter:
         if n.kind == "const":
             return cn(n.value)
         if n.kind == "input":
-            deps.add(n.op)
-            return ci(n.op)
+            deps.add(n.name)
+            return ci(n.name)
         args = [self.ir_math(a, deps) for a in n.args]
         if n.op == "where":
             return el("apply", M.piecewise([(args[1], args[0])], args[2]))
