@@ -114,6 +114,15 @@ trim: {vt: 500, h: 10000}
 """
 
 
+def test_synthetic_model_touches_every_registry_op(synthetic_path):
+    """So the agreement tests below exercise every op of acdef.ir.ops in every back end."""
+    from acdef.ir import REGISTRY
+
+    prog = build.load(synthetic_path).program
+    used = prog.used()
+    assert {n.op for i, n in enumerate(prog.nodes) if used[i] and n.kind == "op"} == set(REGISTRY)
+
+
 # -- session fixtures: one compile per model ---------------------------------------------------
 
 @pytest.fixture(scope="session")

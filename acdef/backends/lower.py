@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from acdef.ir import Kind, Program, TableData, is_const
+from acdef.ir import REGISTRY, Kind, Program, TableData, is_const
 
 #: bump when generated code changes for the same model (part of the cache key)
 GENERATOR_VERSION = "2"
@@ -51,7 +51,7 @@ RESERVED = set(keyword.kwlist) | {
     "type", "ValueError", "EvaluationError",
     # arguments and locals of the generated functions
     "x", "u", "v", "xdot", "out", "in", "N", "shape", "status", "ix", "iu", "n", "m", "k", "s", "t",
-}
+} | {o.c.helper for o in REGISTRY.values() if o.c.helper}  # the C support functions of the ops
 
 
 def c_ident(text: str) -> str:

@@ -451,7 +451,7 @@ def cmd_codegen(args) -> int:
     return 0
 
 
-def cmd_ir(args) -> int:
+def cmd_ir(args: argparse.Namespace) -> int:
     """Print the aircraft's IR program, one line per node (``--locations``: the YAML place of each)."""
     pl = _load(args)
     text = pl.program.text(locations=args.locations)

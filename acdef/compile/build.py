@@ -260,9 +260,12 @@ class Scope:
 
     def compile(self, text: str, loc: tuple, raise_: bool = False) -> int | None:
         lead = len(text) - len(text.lstrip())
-        where = lambda off: SourceLoc(self.doc.file, *self.doc.value_where(loc, lead + off))  # noqa: E731
+
+        def place(off: int) -> SourceLoc:  # the YAML place of character off of the expression
+            return SourceLoc(self.doc.file, *self.doc.value_where(loc, lead + off))
+
         try:
-            return compile_expr(text, self.b.prog, self.resolver(), where)
+            return compile_expr(text, self.b.prog, self.resolver(), place)
         except ExprError as exc:
             if exc.code == "reported":  # already reported where it happened
                 if raise_:
