@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from acdef.backends.protocol import Backend
-from acdef.dynamics.integrate import control_function, integrate
+from acdef.dynamics.integrate import Deriv, control_function, integrate
 from acdef.dynamics.plant import Plant
 from acdef.io.atomic import atomic_write
 
@@ -33,7 +33,7 @@ class Trajectory:
 
 
 def simulate(plant: Plant, x0: np.ndarray, t: np.ndarray, U: np.ndarray, method: str = "rk2",
-             deriv=None) -> Trajectory:
+             deriv: Backend | Deriv | None = None) -> Trajectory:
     """Integrate from ``x0`` with controls ``U`` (one row per time in ``t``), saturated to limits.
 
     ``deriv`` replaces the interpreter: a function f(x, u), or a :class:`~acdef.backends.protocol.Backend`
