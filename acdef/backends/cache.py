@@ -23,13 +23,15 @@ import subprocess
 import sys
 import tempfile
 import types
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, spec_of
-from acdef.dynamics.integrate import METHODS
+from acdef.backends.interp import InterpBackend
+from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, error_sites, site_message, spec_of
+from acdef.backends.protocol import Backend, method_id
 from acdef.errors import EvaluationError
 from acdef.io.atomic import atomic_write
 
@@ -128,6 +130,8 @@ def load_numpy_module(spec: ModelSpec) -> types.ModuleType:
             path.parent.mkdir(parents=True, exist_ok=True)
             atomic_write(path, source.encode("utf-8"))
         ms = importlib.util.spec_from_file_location(modname, path)
+        if ms is None or ms.loader is None:
+            raise OSError(f"cannot import {path}")
         mod = importlib.util.module_from_spec(ms)
         ms.loader.exec_module(mod)
     except OSError:  # unwritable cache: run from memory
@@ -138,50 +142,15 @@ def load_numpy_module(spec: ModelSpec) -> types.ModuleType:
 
 
 def _error_message(spec: ModelSpec, status: int) -> str:
+    """The message of a C status: ``file:line:col: table ...`` (see :mod:`acdef.backends.c_gen`)."""
     if status < 0:
         return "unknown integration method"
-    ti, axis = divmod(status - 1, 16)
-    t = spec.program.tables[ti]
-    bp = t.breakpoints[axis]
-    return (f"table {t.name}: axis {axis + 1} argument outside [{bp[0]:g}, {bp[-1]:g}]"
-            " and the axis says extrapolate: error")
+    site, axis = divmod(status - 1, 16)
+    return site_message(spec.program, error_sites(spec.program)[site], axis)
 
 
-def _method_id(method: str) -> int:
-    ids = {name: k for k, name in enumerate(METHODS)}
-    if method not in ids:
-        raise ValueError(f"unknown method '{method}' (choose {', '.join(METHODS)})")
-    return ids[method]
-
-
-class _Backend:
-    kind = ""
-
-    def __init__(self, spec: ModelSpec, outputs: list[str] | None):
-        self.spec = spec
-        self.n, self.m = len(spec.states), len(spec.controls)
-        self.output_names = list(spec.xdot_names if outputs is None else outputs)
-        unknown = [k for k in self.output_names if k not in spec.program.outputs]
-        if unknown:
-            raise KeyError(f"unknown output(s) {unknown}")
-        self._xdot_only = self.output_names == spec.xdot_names
-
-    def __call__(self, x, u) -> np.ndarray:
-        return self.deriv(x, u)
-
-    def __repr__(self) -> str:
-        return f"<acdef {self.kind} back end for {self.spec.name}>"
-
-    def _check_xu(self, x, u) -> tuple[np.ndarray, np.ndarray]:
-        x = np.asarray(x, dtype=float)
-        u = np.asarray(u, dtype=float)
-        if x.shape[-1:] != (self.n,) or u.shape[-1:] != (self.m,):
-            raise ValueError(f"x needs {self.n} states and u {self.m} controls; got shapes {x.shape} and {u.shape}")
-        return x, u
-
-
-class NumpyBackend(_Backend):
-    """The generated NumPy module behind the Interpreter-like interface."""
+class NumpyBackend(Backend):
+    """The generated NumPy module behind the :class:`~acdef.backends.protocol.Backend` interface."""
 
     kind = "numpy"
 
@@ -189,13 +158,13 @@ class NumpyBackend(_Backend):
         super().__init__(spec_of(model), outputs)
         self.module = load_numpy_module(self.spec)
 
-    def _call(self, fn, *a):
+    def _call(self, fn: Callable[..., Any], *a: Any) -> Any:
         try:
             return fn(*a)
         except self.module.EvaluationError as exc:
             raise EvaluationError(str(exc)) from None
 
-    def run(self, values: list) -> list:
+    def run(self, values: list[Any]) -> list[Any]:
         """One value (float or array) per program input -> the outputs in ``output_names`` order."""
         scalar = all(isinstance(v, float) for v in values)
         if self._xdot_only:  # through deriv: large batches go in cache-sized slices
@@ -206,24 +175,27 @@ class NumpyBackend(_Backend):
         r = self._call(self.module.evaluate, values, self.output_names)
         return [float(r[k]) if scalar else r[k] for k in self.output_names]
 
-    def deriv(self, x, u) -> np.ndarray:
-        x, u = self._check_xu(x, u)
-        return self._call(self.module.deriv, x, u)
+    def deriv(self, x: Any, u: Any) -> np.ndarray:
+        xa, ua = self._check_xu(x, u)
+        out: np.ndarray = self._call(self.module.deriv, xa, ua)
+        return out
 
-    def outputs(self, x, u, names: list[str] | None = None) -> dict[str, np.ndarray]:
-        x, u = self._check_xu(x, u)
-        return self._call(self.module.outputs, x, u, names)
+    def outputs(self, x: Any, u: Any, names: list[str] | None = None) -> dict[str, np.ndarray]:
+        xa, ua = self._check_xu(x, u)
+        out: dict[str, np.ndarray] = self._call(self.module.outputs, xa, ua, names)
+        return out
 
-    def integrate(self, x0, t, U, method: str = "rk2") -> np.ndarray:
+    def integrate(self, x0: Any, t: Any, U: Any, method: str = "rk2") -> np.ndarray:
         """States at every time in ``t`` (controls ``U`` saturated and interpolated as simulate does)."""
-        _method_id(method)
-        return self._call(self.module.integrate, np.asarray(x0, dtype=float), t, U, method)
+        method_id(method)
+        out: np.ndarray = self._call(self.module.integrate, np.asarray(x0, dtype=float), t, U, method)
+        return out
 
 
 _P = ctypes.c_void_p
 
 
-class CBackend(_Backend):
+class CBackend(Backend):
     """The generated C, compiled into a shared library and called through ctypes."""
 
     kind = "c"
@@ -239,7 +211,7 @@ class CBackend(_Backend):
         P = f"acdef_{self.spec.stem}"
         size = ctypes.c_size_t
 
-        def fn(name, *argtypes):
+        def fn(name: str, *argtypes: Any) -> Any:
             f = getattr(lib, f"{P}_{name}")
             f.argtypes = list(argtypes)
             f.restype = ctypes.c_int
@@ -258,7 +230,7 @@ class CBackend(_Backend):
         if status:
             raise EvaluationError(_error_message(self.spec, status))
 
-    def deriv(self, x, u) -> np.ndarray:
+    def deriv(self, x: Any, u: Any) -> np.ndarray:
         """State derivative f(x, u) for one state (n,) or a batch (..., n)."""
         x, u = self._check_xu(x, u)
         if x.ndim == 1 and u.ndim == 1:
@@ -275,7 +247,7 @@ class CBackend(_Backend):
         self._check(self._deriv_n(N, X.ctypes.data, U.ctypes.data, out.ctypes.data))
         return out.reshape(shape + (self.n,))
 
-    def evaluate_all(self, values: list) -> np.ndarray:
+    def evaluate_all(self, values: list[Any]) -> np.ndarray:
         """Every output (program order) from one value per input; shape (..., n_outputs)."""
         arrs = [np.asarray(v, dtype=float) for v in values]
         shape = np.broadcast_shapes(*[a.shape for a in arrs]) if arrs else ()
@@ -287,33 +259,34 @@ class CBackend(_Backend):
         self._check(self._eval_n(N, IN.ctypes.data, out.ctypes.data))
         return out.reshape(shape + (out.shape[1],))
 
-    def run(self, values: list) -> list:
+    def run(self, values: list[Any]) -> list[Any]:
         """One value (float or array) per program input -> the outputs in ``output_names`` order."""
         scalar = all(isinstance(v, float) for v in values)
+        cols: list[int]
         if self._xdot_only:
             x = np.stack(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values[:self.n]]), axis=-1)
             u = np.stack(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values[self.n:]]), axis=-1)
             r = self.deriv(x, u)
-            cols = range(self.n)
+            cols = list(range(self.n))
         else:
             r = self.evaluate_all(values)
             cols = self._cols
         return [float(r[..., c]) if scalar else r[..., c] for c in cols]
 
-    def outputs(self, x, u, names: list[str] | None = None) -> dict[str, np.ndarray]:
+    def outputs(self, x: Any, u: Any, names: list[str] | None = None) -> dict[str, np.ndarray]:
         x, u = self._check_xu(x, u)
         values = [x[..., i] for i in range(self.n)] + [u[..., j] for j in range(self.m)]
         r = self.evaluate_all(values)
         allnames = list(self.spec.program.outputs)
         return {k: r[..., allnames.index(k)] for k in (allnames if names is None else names)}
 
-    def integrate(self, x0, t, U, method: str = "rk2") -> np.ndarray:
+    def integrate(self, x0: Any, t: Any, U: Any, method: str = "rk2") -> np.ndarray:
         """Whole trajectory in C: states at every time in ``t``, shape (len(t),) + x0.shape.
 
         ``U`` has one row of controls per time; they are saturated to the control limits and
         linearly interpolated at the stage times, as :func:`acdef.dynamics.simulate.simulate` does.
         """
-        mid = _method_id(method)
+        mid = method_id(method)
         t = np.ascontiguousarray(t, dtype=float)
         K = len(t)
         U = np.ascontiguousarray(U, dtype=float)
@@ -332,11 +305,12 @@ class CBackend(_Backend):
         return X
 
 
-def get_backend(model: Any, name: str, outputs: list[str] | None = None):
-    """``None`` for "interp", else a :class:`NumpyBackend` or :class:`CBackend` (see :func:`acdef.codegen.backend`)."""
+def get_backend(model: Any, name: str, outputs: list[str] | None = None) -> Backend:
+    """An :class:`~acdef.backends.interp.InterpBackend`, :class:`NumpyBackend` or :class:`CBackend`
+    (see :func:`acdef.backends.backend`)."""
     global _warned_no_cc
     if name == "interp":
-        return None
+        return InterpBackend(model, outputs)
     if name == "numpy":
         return NumpyBackend(model, outputs)
     if name == "c":

@@ -149,3 +149,14 @@ def cmd_eval(args: argparse.Namespace) -> int:
         print("acdef: warning: some derivatives are not finite (nan/inf; JSON null) at this state", file=sys.stderr)
     emit(args, obj, "\n".join(lines))
     return 0
+
+
+def cmd_ir(args: argparse.Namespace) -> int:
+    """Print the aircraft's IR program, one line per node (``--locations``: the YAML place of each)."""
+    pl = load_plant(args)
+    text = pl.program.text(locations=args.locations)
+    if args.json:
+        print(json.dumps({"aircraft": pl.name, "program": text}, indent=2))
+    else:
+        sys.stdout.write(text)
+    return 0

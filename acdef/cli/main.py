@@ -10,6 +10,7 @@ Commands:
   linearize      A B C D at trim, with modes
   sim            simulate from trim: CSV and plot of the response to an input
   codegen        write the NumPy module or the C99 header + source of an aircraft
+  ir             print the expression IR program (one line per node, optionally with YAML places)
   import-daveml  DAVE-ML (AIAA S-119) DAVEfunc files -> acdef YAML
   export-daveml  acdef aircraft -> DAVE-ML 2.0 DAVEfunc
 
@@ -30,7 +31,7 @@ from typing import NoReturn
 from acdef import __version__
 from acdef.cli.commands_flight import cmd_linearize, cmd_sim, cmd_trim
 from acdef.cli.commands_interop import cmd_codegen, cmd_export_daveml, cmd_import_daveml
-from acdef.cli.commands_model import cmd_eval, cmd_info, cmd_list, cmd_validate
+from acdef.cli.commands_model import cmd_eval, cmd_info, cmd_ir, cmd_list, cmd_validate
 from acdef.dynamics.trim import HeldNameError, NotConvergedError, TrimError, UnknownNameError
 from acdef.errors import EvaluationError, ModelError, UsageError
 
@@ -113,6 +114,8 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--target", choices=["numpy", "c"], required=True, help="numpy: acdef_NAME.py; c: .h + .c")
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="directory to write (created if missing)")
 
+    p = _command(sub, "ir", cmd_ir, "print the expression IR program", [common])
+    p.add_argument("--locations", action="store_true", help="the YAML place each node came from")
     p = _command(sub, "import-daveml", cmd_import_daveml, "DAVE-ML (AIAA S-119) DAVEfunc files -> acdef YAML",
                  [common], aircraft=False)
     p.add_argument("files", nargs="+", metavar="FILE.dml", help="aero, propulsion and inertia DAVEfunc files")

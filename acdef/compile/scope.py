@@ -17,7 +17,7 @@ from acdef.compile.tables import load_table
 from acdef.errors import Issue, Loc
 from acdef.format.model import Aircraft, Engine, VariableDef
 from acdef.format.yamlio import Located
-from acdef.ir import Program
+from acdef.ir import Program, SourceLoc
 
 
 class Builtins:
@@ -187,8 +187,13 @@ class Scope:
         return acc
 
     def compile(self, text: str, loc: Loc, raise_: bool = False) -> int | None:
+        lead = len(text) - len(text.lstrip())
+
+        def place(off: int) -> SourceLoc:  # the YAML place of character ``off`` of the expression
+            return SourceLoc(self.doc.file, *self.doc.value_where(loc, lead + off))
+
         try:
-            return compile_expr(text, self.prog, self.resolver())
+            return compile_expr(text, self.prog, self.resolver(), place)
         except ExprError as exc:
             if exc.code == "reported":  # already reported where it happened
                 if raise_:
@@ -196,7 +201,6 @@ class Scope:
                 return None
             if raise_ and exc.code in ("cycle",):
                 raise
-            lead = len(text) - len(text.lstrip())
             line, col = self.doc.value_where(loc, lead + exc.col)
             where = f" in '{text.strip()}'" if len(text) < 120 else ""
             self.issues.append(Issue(f"{exc}{where}", self.doc.file, line, col, loc, exc.code))

@@ -6,14 +6,13 @@ Files are written by :mod:`acdef.io.csvout` (``write_csv(trajectory, path)``) an
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
-from acdef.dynamics.integrate import integrate
+from acdef.backends.protocol import Backend
+from acdef.dynamics.integrate import Deriv, control_function, integrate
 from acdef.dynamics.plant import Plant
 from acdef.dynamics.states import N_RIGID, State
 from acdef.io.plot import Panel
@@ -57,31 +56,15 @@ class Trajectory:
         ]
 
 
-def control_function(t: FloatArray, U: FloatArray) -> Callable[[float], FloatArray]:
-    """u(t) by linear interpolation of the samples ``U`` at times ``t`` (held beyond the ends)."""
-    last = len(t) - 1
-
-    def u_of_t(tt: float) -> FloatArray:
-        k = int(np.searchsorted(t, tt, side="right")) - 1
-        row: FloatArray
-        if k < 0 or k >= last:  # before the first sample or at/after the last
-            row = U[0] if k < 0 else U[-1]
-        else:
-            frac = (tt - t[k]) / (t[k + 1] - t[k])
-            row = U[k] if frac <= 1e-12 else U[k] + frac * (U[k + 1] - U[k])
-        return row
-    return u_of_t
-
-
 def simulate(plant: Plant, x0: npt.ArrayLike, t: FloatArray, U: npt.ArrayLike, method: str = "rk2",
-             deriv: Any = None) -> Trajectory:
+             deriv: Backend | Deriv | None = None) -> Trajectory:
     """Integrate from ``x0`` with controls ``U`` (one row per time in ``t``), saturated to limits.
 
-    ``deriv`` replaces the interpreter: a function f(x, u), or a generated back end whose
-    ``integrate(x0, t, U, method)`` runs the whole trajectory.
+    ``deriv`` replaces the interpreter: a function f(x, u), or a :class:`~acdef.backends.protocol.Backend`
+    whose ``integrate(x0, t, U, method)`` runs the whole trajectory.
     """
     U = plant.saturate(np.asarray(U, dtype=float))
-    if hasattr(deriv, "integrate"):  # a generated back end steps the whole trajectory itself
+    if isinstance(deriv, Backend):  # a back end steps the whole trajectory itself
         X = deriv.integrate(np.asarray(x0, dtype=float), t, U, method)
     else:
         X = integrate(deriv or plant.deriv, np.asarray(x0, dtype=float), t, control_function(t, U), method)
