@@ -207,7 +207,7 @@ def _random_batch(pl: Plant, N: int, seed: int) -> tuple[np.ndarray, np.ndarray]
 def _interp_all(m, x, u):
     pl = m["plant"]
     try:
-        return dict(zip(m["all"].output_names, m["all"].run(pl._inputs(x, u)))), None
+        return dict(zip(m["all"].output_names, m["all"].run(pl.inputs(x, u)))), None
     except EvaluationError as exc:
         return None, str(exc)
 
@@ -272,7 +272,7 @@ def test_error_extrapolation_raises_everywhere(models):
     col = SYNTHETIC.splitlines()[line - 1].index("Cerr(") + 1
     msg = (f"synthetic.yaml:{line}:{col}: table Cerr: axis 1 argument outside [-30, 30] and the axis says"
            " extrapolate: error")
-    for values in (pl._inputs(x, u), [np.array([v]) for v in pl._inputs(x, u)]):  # scalar and array mode
+    for values in (pl.inputs(x, u), [np.array([v]) for v in pl.inputs(x, u)]):  # scalar and array mode
         with pytest.raises(EvaluationError) as exc:
             m["all"].run(values)
         assert str(exc.value) == msg

@@ -107,11 +107,11 @@ class ModelSpec:
 def spec_of(model: Any) -> ModelSpec:
     """A :class:`ModelSpec` from a Plant, a Built, a bundled name or a YAML path."""
     from acdef.compile import build
-    from acdef.dynamics.plant import Plant
+    from acdef.compile.record import HasBuilt
 
     if isinstance(model, ModelSpec):
         return model
-    if isinstance(model, Plant):
+    if isinstance(model, HasBuilt):
         model = model.built
     if isinstance(model, (str, Path)):
         model = build.load(model)

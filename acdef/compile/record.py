@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal
+from typing import Literal, Protocol, runtime_checkable
 
 from acdef.errors import Loc
 from acdef.format.model import Aircraft, Control, Engine, EngineRef, Polynomial, Table
@@ -155,3 +155,10 @@ class Built:
     outputs: dict[str, Expression] = field(default_factory=dict)
     derivatives: dict[str, Expression] = field(default_factory=dict)
     trims: dict[str, Expression] = field(default_factory=dict)
+
+
+@runtime_checkable
+class HasBuilt(Protocol):
+    """Anything downstream that carries a compiled model (a :class:`~acdef.dynamics.plant.Plant` does)."""
+
+    built: Built

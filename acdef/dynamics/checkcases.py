@@ -86,7 +86,7 @@ class CheckEvaluator:
             variant = ac.model_copy(update={"geometry": ac.geometry.model_copy(update=geo),
                                             "mass": ac.mass.model_copy(update=mass)})
             self._plants[key] = Plant(build.Builder(variant, b.located, b.path, tuple(sorted(over))).run())
-        vals = self._plants[key]._all_outputs(np.concatenate([x, u, [over[n] for n in sorted(over)]]))
+        vals = self._plants[key].evaluate_inputs(np.concatenate([x, u, [over[n] for n in sorted(over)]]))
         return CheckPoint(x, u, geo, mass, over, vals)
 
 

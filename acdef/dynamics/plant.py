@@ -8,6 +8,7 @@ rigid-body states first, see :class:`acdef.dynamics.states.State`), controls in
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, Literal, Protocol
 
@@ -59,7 +60,8 @@ class Plant:
     def path(self) -> Path:
         return self.built.path
 
-    def _inputs(self, x: npt.ArrayLike, u: npt.ArrayLike) -> list[Any]:
+    def inputs(self, x: npt.ArrayLike, u: npt.ArrayLike) -> list[Any]:
+        """The program's input values (states, then controls): floats for one state, arrays for a batch."""
         xa = np.asarray(x, dtype=float)
         ua = np.asarray(u, dtype=float)
         if xa.shape[-1] != self.n or ua.shape[-1] != self.m:
@@ -77,17 +79,17 @@ class Plant:
 
     def deriv(self, x: npt.ArrayLike, u: npt.ArrayLike) -> FloatArray:
         """State derivative f(x, u), same leading shape as x."""
-        vals = self._deriv.run(self._inputs(x, u))
+        vals = self._deriv.run(self.inputs(x, u))
         if all(type(v) is float for v in vals):
             return np.array(vals)
         return np.stack(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in vals]), axis=-1)
 
     def evaluate(self, x: npt.ArrayLike, u: npt.ArrayLike) -> dict[str, Any]:
         """Every named output of the model (coefficients, thrust, xdot.*, mach, qbar, variables, ...)."""
-        return self._all_outputs(self._inputs(x, u))
+        return self.evaluate_inputs(self.inputs(x, u))
 
-    def _all_outputs(self, values: list[Any]) -> dict[str, Any]:
-        """All outputs from a flat list of program inputs (x, u, then any overrides)."""
+    def evaluate_inputs(self, values: Sequence[Any] | FloatArray) -> dict[str, Any]:
+        """All outputs from a flat sequence of program inputs (x, u, then any overrides)."""
         if self._all is None:
             self._all = Interpreter(self.program)
         return dict(zip(self._all.output_names, self._all.run(list(values))))

@@ -14,8 +14,8 @@ from typing import Any
 
 import numpy as np
 
+import acdef.interop.daveml.mathml as M
 from acdef.errors import Issue
-from acdef.interop.daveml import mathml as M
 from acdef.interop.daveml.mapping import (
     CONTROLS,
     INPUTS,

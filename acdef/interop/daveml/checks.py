@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from acdef.interop.daveml import mathml as M
+import acdef.interop.daveml.mathml as M
 from acdef.interop.daveml.bind import Binder, Doc, Var
 from acdef.interop.daveml.parse import DaveFile, DShot, DSignal
 

@@ -39,12 +39,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import acdef.interop.daveml.mathml as M
 from acdef.compile import build, eom
 from acdef.compile.expr import parse
 from acdef.compile.record import EngineRecord, Expression, PolynomialRecord, ScopeRecord
 from acdef.errors import Issue, ModelError
 from acdef.format.model import VariableDef
-from acdef.interop.daveml import mathml as M
 from acdef.interop.daveml.importer import MARK
 from acdef.interop.daveml.mathml import XNode, apply, ci, cn, el, fmt
 
