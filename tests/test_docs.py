@@ -78,3 +78,15 @@ def test_documented_engine_limit_is_the_enforced_one():
     from acdef.compile.checks import MAX_ENGINES
 
     assert MAX_ENGINES == 2 and "| `engines` | 0, 1 or 2 engine includes" in (DOCS / "format.md").read_text()
+
+
+def test_every_built_in_function_and_name_is_documented():
+    """Each expression-language function (from the op registry) and each built-in quantity of
+    the equations of motion is named in docs/format.md."""
+    from acdef.compile import eom
+    from acdef.ir.ops import BUILTIN_FUNCS
+
+    text = (DOCS / "format.md").read_text()
+    words = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text))
+    missing = sorted((set(BUILTIN_FUNCS) | set(eom.BUILTIN_NAMES)) - words)
+    assert not missing, f"not documented in docs/format.md: {missing}"
