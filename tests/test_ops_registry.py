@@ -8,10 +8,11 @@ import math
 import numpy as np
 import pytest
 
+import acdef.interop.daveml.mathml as M
 from acdef.backends import emit
 from acdef.backends.interp import Interpreter
 from acdef.compile import expr
-from acdef.interop.daveml import exporter, mathml
+from acdef.interop.daveml.dtd import MATHML_ELEMENTS
 from acdef.ir import OPS, REGISTRY, Program
 from acdef.ir.ops import BUILTIN_FUNCS, OP_FUNCS, SUGAR_FUNCS, c_helpers
 
@@ -87,18 +88,29 @@ def test_expression_functions_come_from_the_registry():
         assert all(n.op in REGISTRY for n in p.nodes if n.kind == "op"), f
 
 
-def test_mathml_spellings_match_the_daveml_tables():
-    """The registry carries what exporter._IR_OP and mathml._OP1 say today (they switch over at merge)."""
-    ir_op = exporter._IR_OP
+def test_mathml_spellings_are_mathml_elements():
+    """Every MathML spelling names an element the DAVE-ML DTD's MathML subset allows, or says why not."""
     for name, op in REGISTRY.items():
         if op.mathml.form == "apply":
-            assert ir_op[name] == op.mathml.element, name
-        else:
-            assert name not in ir_op, name
-    assert set(ir_op) <= set(REGISTRY)
-    for f, element in mathml._OP1.items():
-        assert OP_FUNCS[f].mathml.element == element, f
+            assert op.mathml.element in MATHML_ELEMENTS, name
+        elif op.mathml.form == "refuse":
+            assert op.mathml.reason, name
     assert REGISTRY["atan2"].mathml.element == "atan2"  # the csymbol's text (mathml.ATAN2_URL)
+
+
+@pytest.mark.parametrize("name", sorted(n for n, o in REGISTRY.items() if o.mathml.form == "apply"))
+def test_mathml_spelling_means_the_op(name):
+    """The DAVE-ML side's evaluation of each op's MathML element equals the registry's meaning."""
+    op = REGISTRY[name]
+    node = M.el("math", M.apply(op.mathml.element, *[M.ci(f"a{k}") for k in range(op.arity)]))
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        vals = [float(v) for v in rng.uniform(0.1, 3.0, op.arity) * rng.choice([-1.0, 1.0], op.arity)]
+        if name in ("sqrt", "log", "log10", "asin", "acos", "pow"):
+            vals = [abs(v) / 3.0 for v in vals]  # inside the real domain
+        got = M.evaluate(node, lambda n, vals=vals: vals[int(n[1:])])
+        want = op.scalar(*vals)
+        assert got == pytest.approx(want, rel=1e-15, abs=0.0), (name, vals)
 
 
 def test_literals_round_trip():

@@ -31,6 +31,7 @@ from acdef.interop.daveml.mathml import MathMLError, fmt
 from acdef.interop.daveml.parse import DaveFile, DFunc, DGrid, DUngrid, DVar
 from acdef.interop.daveml.tables import TableLowering, bounded
 from acdef.interop.daveml.xmlread import XNode
+from acdef.ir.ops import DEG
 
 #: a value no file gives: (what it is, e.g. ("mass", "Ix"), the note text)
 Placeholder = tuple[tuple[str, ...], str]
@@ -348,9 +349,9 @@ class Binder:
         q, fac = v.field, v.factor
         if fac == 1.0:
             return q
-        if fac == M.DEG and q in ("alpha", "beta"):
+        if fac == DEG and q in ("alpha", "beta"):
             return f"{q}_deg"
-        if fac == M.DEG:
+        if fac == DEG:
             return f"deg({q})"
         return f"{q} * {fmt(fac)}"
 

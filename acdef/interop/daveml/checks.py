@@ -10,9 +10,9 @@ from __future__ import annotations
 import math
 from typing import Any
 
-import acdef.interop.daveml.mathml as M
 from acdef.interop.daveml.bind import Binder, Doc, Var
 from acdef.interop.daveml.parse import DaveFile, DShot, DSignal
+from acdef.ir.ops import DEG
 
 
 class CheckBinder(Binder):
@@ -74,9 +74,9 @@ class CheckBinder(Binder):
                 continue
             if v.control is not None:
                 inputs[v.control["name"]] = s.value
-            elif v.field in ("alpha", "beta") and v.factor == M.DEG:
+            elif v.field in ("alpha", "beta") and v.factor == DEG:
                 inputs[v.field + "_deg"] = s.value
-            elif v.factor == M.DEG:
+            elif v.factor == DEG:
                 inputs[v.field] = math.radians(s.value)
             else:
                 inputs[v.field] = s.value / v.factor

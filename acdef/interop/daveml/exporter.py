@@ -47,6 +47,7 @@ from acdef.errors import Issue, ModelError
 from acdef.format.model import VariableDef
 from acdef.interop.daveml.importer import MARK
 from acdef.interop.daveml.mathml import XNode, apply, ci, cn, el, fmt
+from acdef.ir.ops import REGISTRY
 
 DAVEML_NS = "http://daveml.org/2010/DAVEML"
 DOCTYPE = ('<!DOCTYPE DAVEfunc PUBLIC "-//AIAA//DTD for Flight Dynamic Models - Functions 2.0//EN"\n'
@@ -72,13 +73,6 @@ SURFACES = {"elevator": "elevatorDeflection", "aileron": "aileronDeflection", "r
 IR_BUILTINS = ("alpha_deg", "beta_deg", "b2v", "cq2v", "phat", "qhat", "rhat", "u", "v", "w", "theta_used")
 _UNITS = {"deg": "deg", "rad": "rad", "ft/s": "ft_s", "rad/s": "rad_s", "ft": "ft", "percent": "pct", "nd": "nd",
           "": "nd", "lb": "lbf"}
-
-_IR_OP = {"add": "plus", "sub": "minus", "mul": "times", "div": "divide", "pow": "power", "neg": "minus",
-          "lt": "lt", "le": "leq", "gt": "gt", "ge": "geq", "eq": "eq", "ne": "neq", "and": "and", "or": "or",
-          "not": "not", "abs": "abs", "min": "min", "max": "max", "sqrt": "root", "exp": "exp", "log": "ln",
-          "log10": "log", "sin": "sin", "cos": "cos", "tan": "tan", "asin": "arcsin", "acos": "arccos",
-          "atan": "arctan", "floor": "floor", "ceil": "ceiling"}
-
 
 _NameFn = Callable[[str], XNode]
 _CallFn = Callable[[str, list[XNode], list[ast.expr]], XNode]
@@ -272,7 +266,10 @@ class Exporter:
             return el("apply", M.sign(args[0]))
         if n.op == "atan2":
             return M.atan2(*args)
-        return apply(_IR_OP[n.op], *args)
+        mm = REGISTRY[n.op].mathml
+        if mm.form != "apply" or mm.element is None:
+            raise M.MathMLError(f"op '{n.op}' has no MathML form: {mm.reason or mm.form}")
+        return apply(mm.element, *args)
 
     # -- expressions --
     def resolver(self, sc: ScopeRecord, deps: set[str]) -> tuple[_NameFn, _CallFn]:

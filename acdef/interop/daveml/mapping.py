@@ -11,8 +11,9 @@ import keyword
 import re
 from typing import Any
 
+from acdef.compile import eom
 from acdef.compile.expr import FUNCS
-from acdef.interop.daveml.mathml import DEG
+from acdef.ir.ops import DEG
 
 MARK = "acdef-binding:"
 PLACEHOLDER_REF = "acdef_import_placeholder"
@@ -80,10 +81,7 @@ OUTPUTS: dict[str, tuple[str, str, Any]] = {
 }
 
 COEFF_KEYS = ("CX", "CY", "CZ", "Cl", "Cm", "Cn", "CL", "CD", "CA", "CN")
-_BUILTINS = ("vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "xe", "ye", "h", "qbar", "mach", "rho",
-             "alpha_deg", "beta_deg", "b2v", "cq2v", "phat", "qhat", "rhat", "u", "v", "w", "theta_used", "g", "pi",
-             "S", "b", "cbar", "weight", "mass", "Ix", "Iy", "Iz", "Ixz", "xcg", "xcg_ref", "h_eng", "thrust")
-RESERVED = set(keyword.kwlist) | set(FUNCS) | set(_BUILTINS) | {
+RESERVED = set(keyword.kwlist) | set(FUNCS) | set(eom.BUILTIN_NAMES) | {
     "throttle", "power", "command", "nan", "inf", "True", "False", "None"}
 
 DEFAULT_MASS = {"weight": 20000.0, "Ix": 10000.0, "Iy": 50000.0, "Iz": 60000.0, "Ixz": 0.0}

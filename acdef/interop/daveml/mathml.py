@@ -29,10 +29,10 @@ import math
 from collections.abc import Callable
 
 from acdef.interop.daveml.xmlread import XNode as XNode  # re-exported: MathML trees are XNodes
+from acdef.ir.ops import DEG, OP_FUNCS
 
 MATHML_NS = "http://www.w3.org/1998/Math/MathML"
 ATAN2_URL = "http://daveml.org/function_spaces.html#atan2"
-DEG = 180.0 / math.pi
 
 
 # -- errors ----------------------------------------------------------------------------------
@@ -490,10 +490,6 @@ def piecewise(pairs: list[tuple[XNode, XNode]], otherwise: XNode) -> XNode:
 
 _AST_BIN = {ast.Add: "plus", ast.Sub: "minus", ast.Mult: "times", ast.Div: "divide", ast.Pow: "power"}
 _AST_CMP = {ast.Lt: "lt", ast.LtE: "leq", ast.Gt: "gt", ast.GtE: "geq", ast.Eq: "eq", ast.NotEq: "neq"}
-_OP1 = {"abs": "abs", "exp": "exp", "log": "ln", "sin": "sin", "cos": "cos", "tan": "tan", "asin": "arcsin",
-        "acos": "arccos", "atan": "arctan", "floor": "floor", "ceil": "ceiling"}
-
-
 def atan2(a: XNode, b: XNode) -> XNode:
     return el("apply", el("csymbol", text="atan2", definitionURL=ATAN2_URL, encoding="text"), a, b)
 
@@ -552,12 +548,9 @@ def from_ast(n: ast.expr, name: Callable[[str], XNode], call: Callable[[str, lis
     if isinstance(n, ast.Call) and isinstance(n.func, ast.Name):
         f = n.func.id
         args = [rec(a) for a in n.args]
-        if f in _OP1:
-            return apply(_OP1[f], *args)
-        if f == "sqrt":
-            return apply("root", *args)
-        if f == "log10":
-            return apply("log", *args)
+        reg = OP_FUNCS.get(f)
+        if reg is not None and reg.mathml.form == "apply" and reg.mathml.element and f not in ("min", "max"):
+            return apply(reg.mathml.element, *args)
         if f == "sign":
             return el("apply", sign(args[0]))
         if f == "atan2":
