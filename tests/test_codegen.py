@@ -223,11 +223,11 @@ def _check_point(m, x, u) -> None:
         return
     for be in (nb, cb):
         got = be.outputs(x, u)
-        for k in COMPARED + tuple(pl._xdot_names):
+        for k in COMPARED + tuple(pl.xdot_names):
             assert_close(got[k], ref[k], f"{be.kind} {k}")
         for k in ref:  # every other named output too
             assert_close(got[k], np.broadcast_to(ref[k], np.shape(got[k])), f"{be.kind} {k}")
-    xdot = np.stack(np.broadcast_arrays(*[np.asarray(ref[k]) for k in pl._xdot_names]), axis=-1)
+    xdot = np.stack(np.broadcast_arrays(*[np.asarray(ref[k]) for k in pl.xdot_names]), axis=-1)
     for be in (nb, cb):
         assert_close(be.deriv(x, u), xdot, f"{be.kind} deriv")
         assert_close(Plant(pl.built, backend=be).deriv(x, u), xdot, f"{be.kind} via Plant.run")

@@ -43,8 +43,8 @@ class Plant:
         self.u_min: FloatArray = np.array([c.min for c in built.controls], dtype=float)
         self.u_max: FloatArray = np.array([c.max for c in built.controls], dtype=float)
         self.n, self.m = len(self.state_names), len(self.control_names)
-        self._xdot_names = [f"xdot.{s}" for s in self.state_names]
-        self._deriv: Evaluator = backend or Interpreter(self.program, self._xdot_names)
+        self.xdot_names = [f"xdot.{s}" for s in self.state_names]  # output names of the state derivatives
+        self._deriv: Evaluator = backend or Interpreter(self.program, self.xdot_names)
         self._all: Interpreter | None = None
 
     # -- construction --
