@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 import math
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -730,3 +732,18 @@ def test_the_same_file_twice_is_an_error(tmp_path):
     f = str(F16 / "F16_aero.dml")
     assert main(["import-daveml", f, f, "-o", str(tmp_path / "x.yaml")]) == 1
     assert not (tmp_path / "x.yaml").exists()
+
+
+def test_installed_import_daveml_writes_a_schema_line_that_exists(synthetic, tmp_path):
+    """``acdef import-daveml`` as installed (run from an empty folder, so that under ``.ci/run``'s
+    ``pip install .`` the wheel's copy is imported, not the source tree) names a schema that exists."""
+    out = tmp_path / "out" / "model.yaml"
+    out.parent.mkdir()
+    r = subprocess.run([sys.executable, "-m", "acdef.cli", "import-daveml", str(synthetic[0]), "-o", str(out),
+                        "--no-validate"], capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    target = _schema_target(out)
+    assert target.is_file() and target.name == "aircraft-v1.schema.json"
+    where = subprocess.run([sys.executable, "-c", "import acdef; print(acdef.__file__)"], capture_output=True,
+                           text=True, cwd=tmp_path).stdout.strip()
+    assert target.is_relative_to(Path(where).resolve().parent)
