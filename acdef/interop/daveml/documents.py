@@ -19,6 +19,7 @@ from acdef.interop.daveml.bind import Defs, Doc, Placeholder, Var
 from acdef.interop.daveml.checks import CheckBinder
 from acdef.interop.daveml.mapping import COEFF_KEYS, DEFAULT_GEOMETRY, DEFAULT_MASS, OUTPUTS, PLACEHOLDER_REF
 from acdef.interop.daveml.mathml import MathMLError
+from acdef.interop.daveml.origins import Origins
 from acdef.interop.daveml.refeval import DirectEvaluator
 
 if TYPE_CHECKING:
@@ -36,6 +37,7 @@ class DaveImport:
     stats: dict[str, int]
     placeholders: list[Placeholder] = field(default_factory=list)
     failed_checks: list[CheckResult] = field(default_factory=list)  # check cases failing after import (write_import)
+    origins: Origins | None = None  # the DAVE-ML element of each field (to locate validation errors)
 
 
 class Assembler(CheckBinder):
@@ -79,7 +81,8 @@ class Assembler(CheckBinder):
         stats = {"variables": len(self.vars), "tables": len(self.tab.table_defs),
                  "functions": sum(len(f.funcs) for f in self.files),
                  "checks": len(aircraft.get("checks", [])) if aircraft else 0}
-        return DaveImport(aircraft, engines, self.notes, self.warnings, stats, self.placeholders)
+        return DaveImport(aircraft, engines, self.notes, self.warnings, stats, self.placeholders,
+                          origins=Origins.of(self, aircraft, engines))
 
     def _vars_doc(self, gids: list[str], scope: str, defs: Defs
                   ) -> tuple[Doc, list[Doc], dict[str, Doc], dict[str, Doc]]:

@@ -46,6 +46,7 @@ from acdef.format.yamlio import load_yaml
 from acdef.interop.daveml import mathml as M
 from acdef.interop.daveml.importer import MARK
 from acdef.interop.daveml.mathml import XNode, apply, ci, cn, el, fmt
+from acdef.interop.daveml.xmlwrite import NestingError
 from acdef.ir import Program
 
 DAVEML_NS = "http://daveml.org/2010/DAVEML"
@@ -715,6 +716,9 @@ def export_daveml(aircraft: str | Path, sets: dict | None = None) -> tuple[str, 
     """DAVE-ML 2.0 text of an aircraft (bundled name or YAML path) and the export warnings."""
     built = build.load(aircraft, sets)
     x = Exporter(built)
-    root = x.run()
-    text = '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n' + DOCTYPE + "\n" + M.write(root)
+    try:  # what DAVE-ML cannot hold (an expression nested too deeply) is an error naming the file
+        root = x.run()
+        text = '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n' + DOCTYPE + "\n" + M.write(root, x.warnings)
+    except (M.MathMLError, NestingError) as exc:
+        raise ModelError([Issue(f"cannot be exported to DAVE-ML: {exc}", str(built.path), code="daveml")]) from None
     return text, x.warnings

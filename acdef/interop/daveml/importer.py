@@ -236,6 +236,8 @@ def run_import(files: Sequence[str | Path], output: str | Path, engine_out: str 
     rel = os.path.relpath(eng.resolve(), out.resolve().parent)
     t0 = time.perf_counter()
     res = import_daveml(files, overlay=over, skip=skip, engine_path=rel, internal=internal)
+    if res.origins is not None and overlay:
+        res.origins.overlay = str(overlay)
     if sets and res.aircraft is not None:
         _apply_sets(res.aircraft, sets)
     t1 = time.perf_counter()

@@ -29,6 +29,8 @@ import math
 from collections.abc import Callable
 
 from acdef.interop.daveml.xmlread import XNode as XNode  # re-exported: MathML trees are XNodes
+from acdef.interop.daveml.xmlwrite import write as write  # re-exported: the one XML writer
+from acdef.io.limits import MAX_NESTING
 
 MATHML_NS = "http://www.w3.org/1998/Math/MathML"
 ATAN2_URL = "http://daveml.org/function_spaces.html#atan2"
@@ -120,6 +122,60 @@ _NOT_SCALAR = {
 }
 
 
+#: operator -> (fewest, most) arguments (None: any number); the translator and evaluator both check it
+ARITY: dict[str, tuple[int, int | None]] = {
+    "plus": (0, None), "times": (0, None), "minus": (1, 2), "divide": (2, 2), "power": (2, 2), "root": (1, 1),
+    "log": (1, 1), "min": (1, None), "max": (1, None), "quotient": (2, 2), "rem": (2, 2), "and": (1, None),
+    "or": (1, None), "not": (1, 1), "xor": (2, None), "atan2": (2, 2),
+    **{t: (2, None) for t in _CMP},
+    **{t: (1, 1) for t in (*_FUNC1, "sec", "csc", "cot", "arcsec", "arccsc", "arccot", "sinh", "cosh", "tanh")},
+}
+
+
+def check_arity(op: XNode, nargs: int, name: str = "") -> None:
+    """Raise :class:`MathMLError` unless operator ``op`` (or the function ``name``, for a
+    ``<csymbol>``) may take ``nargs`` arguments (:data:`ARITY`)."""
+    lo, hi = ARITY.get(name or op.tag, (0, None))
+    if nargs < lo or (hi is not None and nargs > hi):
+        k = str(lo) if lo == hi else f">={lo}" if hi is None else f"{lo} or {hi}"
+        raise MathMLError(f"<{op.tag}>{f' {name}' if name else ''} takes {k} argument(s), got {nargs}", op)
+
+
+def only_child(n: XNode) -> XNode:
+    """The one child of a ``<semantics>``-like wrapper (``<math>``, ``<degree>``, ``<logbase>``,
+    ``<otherwise>``), or :class:`MathMLError` (``<semantics>`` keeps its first child, the rest are annotations)."""
+    if n.tag == "semantics" and n.children:
+        return n.children[0]
+    if len(n.children) != 1:
+        what = "is empty" if not n.children else f"holds {len(n.children)} elements"
+        raise MathMLError(f"<{n.tag}> {what}; it must hold exactly one expression", n)
+    return n.children[0]
+
+
+def pieces(n: XNode) -> tuple[list[tuple[XNode, XNode]], XNode | None]:
+    """A ``<piecewise>``'s (value, condition) pairs and its ``<otherwise>`` value (``None`` if absent).
+
+    MathML-2 allows ``piece* otherwise?``; an empty ``<piecewise/>`` defines no value anywhere, so it is
+    refused, as is an ``<otherwise>`` that is not the last element (its meaning would depend on the
+    reader)."""
+    if not n.children:
+        raise MathMLError("<piecewise> is empty: with no <piece> and no <otherwise> it has no value anywhere", n)
+    pairs: list[tuple[XNode, XNode]] = []
+    other: XNode | None = None
+    for c in n.children:
+        if other is not None:
+            raise MathMLError("<otherwise> must be the last element of its <piecewise>", c)
+        if c.tag == "piece":
+            if len(c.children) != 2:
+                raise MathMLError("<piece> needs a value and a condition", c)
+            pairs.append((c.children[0], c.children[1]))
+        elif c.tag == "otherwise":
+            other = only_child(c)
+        else:
+            raise unsupported(c, "only <piece> and <otherwise> may appear in <piecewise>")
+    return pairs, other
+
+
 def _paren(t: tuple[str, int], need: int, strict: bool = False) -> str:
     txt, prec = t
     if prec < need or (strict and prec == need):
@@ -147,10 +203,7 @@ class ExprWriter:
         return self.expr(node)[0]
 
     def math(self, math_node: XNode) -> str:
-        kids = [c for c in math_node.children]
-        if len(kids) != 1:
-            raise MathMLError(f"<math> must hold exactly one expression, found {len(kids)} elements", math_node)
-        return self.expr(kids[0])[0]
+        return self.expr(only_child(math_node))[0]
 
     def expr(self, n: XNode) -> tuple[str, int]:
         tag = n.tag
@@ -165,9 +218,7 @@ class ExprWriter:
         if tag in _CONSTS:
             return _num(_CONSTS[tag])
         if tag == "semantics":
-            if not n.children:
-                raise MathMLError("<semantics> is empty", n)
-            return self.expr(n.children[0])
+            return self.expr(only_child(n))
         if tag == "piecewise":
             return self.piecewise(n)
         if tag == "apply":
@@ -178,21 +229,12 @@ class ExprWriter:
         raise unsupported(n, "it is not a MathML-2 content element this translator knows")
 
     def piecewise(self, n: XNode) -> tuple[str, int]:
+        pairs, other_node = pieces(n)
         args: list[str] = []
-        other = None
-        for c in n.children:
-            if c.tag == "piece":
-                if len(c.children) != 2:
-                    raise MathMLError("<piece> needs a value and a condition", c)
-                args += [self.expr(c.children[1])[0], self.expr(c.children[0])[0]]
-            elif c.tag == "otherwise":
-                if len(c.children) != 1:
-                    raise MathMLError("<otherwise> needs exactly one value", c)
-                other = self.expr(c.children[0])[0]
-            else:
-                raise unsupported(c, "only <piece> and <otherwise> may appear in <piecewise>")
-        if other is None:
-            other = "0.0 / 0.0"  # MathML leaves it undefined: NaN, so it cannot pass unnoticed
+        for value, cond in pairs:
+            args += [self.expr(cond)[0], self.expr(value)[0]]
+        # no <otherwise>: MathML leaves the value undefined where no piece holds: NaN, so it cannot pass unnoticed
+        other = self.expr(other_node)[0] if other_node is not None else "0.0 / 0.0"
         if not args:
             return other, P_OR
         return "piecewise(" + ", ".join(args + [other]) + ")", P_ATOM
@@ -209,12 +251,10 @@ class ExprWriter:
         if tag in ("bvar", "lowlimit", "uplimit", "condition", "domainofapplication"):
             raise unsupported(op, "qualifiers other than <degree> and <logbase> have no acdef meaning")
 
-        def need(k: int | str) -> None:
-            ok = len(args) == k if isinstance(k, int) else len(args) >= int(k[2:])
-            if not ok:
-                raise MathMLError(f"<{tag}> takes {k} argument(s), got {len(args)}", op)
-
-        E = [self.expr(a) for a in args]
+        check_arity(op, len(args))
+        E = []
+        for arg in args:  # a loop, not a comprehension: one Python frame less per MathML level
+            E.append(self.expr(arg))
         if tag in ("plus", "times"):  # n-ary, left to right as the tree shape is kept
             unit, sym, prec = ("0.0", " + ", P_ADD) if tag == "plus" else ("1.0", " * ", P_MUL)
             if not E:
@@ -228,16 +268,12 @@ class ExprWriter:
         if tag == "minus":
             if len(E) == 1:
                 return "-" + _paren(E[0], P_UNARY), P_UNARY
-            need(2)
             return f"{_paren(E[0], P_ADD)} - {_paren(E[1], P_ADD, strict=True)}", P_ADD
         if tag == "divide":
-            need(2)
             return f"{_paren(E[0], P_MUL)} / {_paren(E[1], P_MUL, strict=True)}", P_MUL
         if tag == "power":
-            need(2)
             return f"{_paren(E[0], P_POW, strict=True)} ** {_paren(E[1], P_UNARY)}", P_POW
         if tag in ("root", "log"):  # the default degree 2 / logbase 10 have their own functions
-            need(1)
             qual, plain, fun = _ROOT_LOG[tag]
             qv = self._qual(quals[qual]) if qual in quals else None
             if qv is None or qv[0] in plain:
@@ -246,46 +282,37 @@ class ExprWriter:
                 return f"{_paren(E[0], P_POW, strict=True)} ** (1.0 / {_paren(qv, P_MUL, strict=True)})", P_POW
             return f"log({E[0][0]}) / log({qv[0]})", P_MUL
         if tag in _FUNC1:
-            need(1)
             return f"{_FUNC1[tag]}({E[0][0]})", P_ATOM
         if tag in ("sec", "csc", "cot"):
-            need(1)
             f = {"sec": "cos", "csc": "sin", "cot": "tan"}[tag]
             return f"1.0 / {f}({E[0][0]})", P_MUL
         if tag in ("arcsec", "arccsc", "arccot"):
-            need(1)
             f = {"arcsec": "acos", "arccsc": "asin", "arccot": "atan"}[tag]
             return f"{f}(1.0 / {_paren(E[0], P_MUL, strict=True)})", P_ATOM
         if tag in ("sinh", "cosh"):
-            need(1)
             x = E[0][0]
             op_ = "-" if tag == "sinh" else "+"
             return f"(exp({x}) {op_} exp(-{_paren(E[0], P_UNARY)})) / 2.0", P_MUL
         if tag == "tanh":
-            need(1)
             x, nx = E[0][0], _paren(E[0], P_UNARY)
             return f"(exp({x}) - exp(-{nx})) / (exp({x}) + exp(-{nx}))", P_MUL
         if tag in ("min", "max"):
-            need(">=1")
             if len(E) == 1:
                 return E[0]
             return f"{tag}(" + ", ".join(e[0] for e in E) + ")", P_ATOM
         if tag in ("quotient", "rem"):
-            need(2)
             a, b = _paren(E[0], P_MUL), _paren(E[1], P_MUL, strict=True)
             q = f"where({a} / {b} < 0, ceil({a} / {b}), floor({a} / {b}))"
             if tag == "quotient":
                 return q, P_ATOM
             return f"{_paren(E[0], P_ADD)} - {b} * {q}", P_ADD
         if tag in _CMP:
-            need(">=2")
             parts = [_paren(E[0], P_CMP, strict=True)]
             for e in E[1:]:
                 parts.append(_CMP[tag])
                 parts.append(_paren(e, P_CMP, strict=True))
             return " ".join(parts), P_CMP
         if tag in ("and", "or"):
-            need(">=1")
             if len(E) == 1:
                 return f"{_paren(E[0], P_CMP)} != 0", P_CMP
             lvl = P_AND if tag == "and" else P_OR
@@ -294,10 +321,8 @@ class ExprWriter:
                 out += f" {tag} " + _paren(e, lvl, strict=True)
             return out, lvl
         if tag == "not":
-            need(1)
             return "not " + _paren(E[0], P_NOT), P_NOT
         if tag == "xor":
-            need(">=2")
             acc = f"({_paren(E[0], P_CMP, strict=True)} != 0)"
             for e in E[1:]:
                 acc = f"({acc} != ({_paren(e, P_CMP, strict=True)} != 0))"
@@ -306,7 +331,7 @@ class ExprWriter:
             url = op.attrib.get("definitionURL", "")
             name = op.itertext().strip()
             if url.rstrip("/").endswith("#atan2") or (not url and name == "atan2"):
-                need(2)
+                check_arity(op, len(E), "atan2")
                 return f"atan2({E[0][0]}, {E[1][0]})", P_ATOM
             raise MathMLError(f"element <csymbol> '{name or url}' is not supported because DAVE-ML defines only"
                               f" atan2 ({ATAN2_URL})", op)
@@ -319,9 +344,7 @@ class ExprWriter:
         raise unsupported(op, "it is not a MathML-2 operator this translator knows")
 
     def _qual(self, q: XNode) -> tuple[str, int]:
-        if len(q.children) != 1:
-            raise MathMLError(f"<{q.tag}> needs exactly one child", q)
-        return self.expr(q.children[0])
+        return self.expr(only_child(q))
 
 
 def _is_call(txt: str) -> bool:
@@ -359,30 +382,31 @@ def evaluate(n: XNode, env: Callable[[str], float]) -> float:
         return float(env(n.itertext().strip()))
     if tag in _CONSTS:
         return _CONSTS[tag]
-    if tag == "semantics":
-        return evaluate(n.children[0], env)
-    if tag == "math":
-        return evaluate(n.children[0], env)
+    if tag in ("semantics", "math"):
+        return evaluate(only_child(n), env)
     if tag == "piecewise":
-        for c in n.children:
-            if c.tag == "piece":
-                if _b(evaluate(c.children[1], env)):
-                    return evaluate(c.children[0], env)
-            elif c.tag == "otherwise":
-                return evaluate(c.children[0], env)
-        return math.nan
+        pairs, other = pieces(n)
+        for value, cond in pairs:
+            if _b(evaluate(cond, env)):
+                return evaluate(value, env)
+        return evaluate(other, env) if other is not None else math.nan
     if tag != "apply":
         raise unsupported(n, "it is not a MathML-2 content element this evaluator knows")
+    if not n.children:
+        raise MathMLError("<apply> is empty", n)
     op, args = n.children[0], n.children[1:]
     if op.tag == "piecewise" and not args:
         return evaluate(op, env)
     quals = {a.tag: a for a in args if a.tag in ("degree", "logbase")}
     args = [a for a in args if a.tag not in ("degree", "logbase")]
     t = op.tag
-    if t in ("and", "or"):  # evaluate every argument (no short circuit needed for pure functions)
-        truth = [_b(evaluate(a, env)) for a in args]
+    check_arity(op, len(args))
+    v = []
+    for a in args:  # every argument is evaluated (no short circuit needed for pure functions)
+        v.append(evaluate(a, env))
+    if t in ("and", "or"):
+        truth = [_b(x) for x in v]
         return 1.0 if (all(truth) if t == "and" else any(truth)) else 0.0
-    v = [evaluate(a, env) for a in args]
     try:
         if t == "plus":
             return math.fsum([]) if not v else _sum(v)
@@ -400,13 +424,13 @@ def evaluate(n: XNode, env: Callable[[str], float]) -> float:
             r = v[0] ** v[1]
             return math.nan if isinstance(r, complex) else float(r)
         if t == "root":
-            d = evaluate(quals["degree"].children[0], env) if "degree" in quals else 2.0
+            d = evaluate(only_child(quals["degree"]), env) if "degree" in quals else 2.0
             if d == 2:
                 return math.sqrt(v[0])
             r = v[0] ** (1.0 / d)
             return math.nan if isinstance(r, complex) else float(r)
         if t == "log":
-            b = evaluate(quals["logbase"].children[0], env) if "logbase" in quals else 10.0
+            b = evaluate(only_child(quals["logbase"]), env) if "logbase" in quals else 10.0
             return math.log10(v[0]) if b == 10 else math.log(v[0]) / math.log(b)
         if t in ("min", "max"):
             vals = [x for x in v if x == x]
@@ -427,6 +451,7 @@ def evaluate(n: XNode, env: Callable[[str], float]) -> float:
         if t == "rem":
             return v[0] - v[1] * math.trunc(v[0] / v[1])
         if t == "csymbol":
+            check_arity(op, len(v), "atan2")
             return math.atan2(v[0], v[1])
         f = _EVAL1.get(t)
         if f is None:
@@ -506,16 +531,21 @@ def sign(x: XNode) -> XNode:
                       (cn(0.0), apply("eq", copy.deepcopy(x), cn(0.0)))], copy.deepcopy(x))
 
 
-def from_ast(n: ast.expr, name: Callable[[str], XNode], call: Callable[[str, list[XNode], list[ast.expr]], XNode]
-             ) -> XNode:
+def from_ast(n: ast.expr, name: Callable[[str], XNode], call: Callable[[str, list[XNode], list[ast.expr]], XNode],
+             depth: int = 0) -> XNode:
     """acdef expression tree -> MathML, node for node, so that re-importing gives the same IR.
 
     ``name(n)`` returns the MathML for a name; ``call(f, args, arg_asts)`` handles calls of
-    tables and polynomials.  Built-in functions are translated here.
+    tables and polynomials.  Built-in functions are translated here.  An expression nested deeper
+    than :data:`~acdef.io.limits.MAX_NESTING` (``depth`` counts the levels above ``n``) is a
+    :class:`MathMLError`: its MathML would nest deeper still, and DAVE-ML files are read with that limit.
     """
+    if depth > MAX_NESTING:
+        raise MathMLError(f"an expression nests more than {MAX_NESTING} levels deep, deeper than DAVE-ML files are"
+                          " read (split it into variables)")
 
     def rec(m: ast.expr) -> XNode:
-        return from_ast(m, name, call)
+        return from_ast(m, name, call, depth + 1)
 
     if isinstance(n, ast.Constant) and isinstance(n.value, int | float):
         return cn(float(n.value))
@@ -581,30 +611,3 @@ def from_ast(n: ast.expr, name: Callable[[str], XNode], call: Callable[[str, lis
             return el("apply", piecewise(pairs, args[-1]))
         return call(f, args, list(n.args))
     raise MathMLError(f"'{ast.unparse(n)}' cannot be written as MathML")
-
-
-# -- serialisation -------------------------------------------------------------------------
-
-def _esc(s: str, attr: bool = False) -> str:
-    s = s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
-    if attr:
-        s = s.replace('"', "&quot;").replace("\n", "&#10;")
-    return s
-
-
-def write(node: XNode, indent: int = 0, step: int = 2) -> str:
-    """Pretty XML text of a tree (text-only elements on one line)."""
-    pad = " " * indent
-    attrs = "".join(f' {k}="{_esc(v, True)}"' for k, v in node.attrib.items())
-    if not node.children:
-        if node.text == "":
-            return f"{pad}<{node.tag}{attrs}/>\n"
-        return f"{pad}<{node.tag}{attrs}>{_esc(node.text)}</{node.tag}>\n"
-    out = [f"{pad}<{node.tag}{attrs}>"]
-    if node.text.strip():
-        out.append(_esc(node.text.strip()))
-    out.append("\n")
-    for c in node.children:
-        out.append(write(c, indent + step, step))
-    out.append(f"{pad}</{node.tag}>\n")
-    return "".join(out)

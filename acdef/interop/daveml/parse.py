@@ -19,6 +19,7 @@ import numpy as np
 from acdef.errors import Issue, ModelError
 from acdef.interop.daveml.mapping import MARK
 from acdef.interop.daveml.xmlread import XMLSyntaxError, XNode, parse_xml
+from acdef.io.untrusted import UnsafeFile
 
 #: a table axis: the breakpointDef id (None for inline breakpoints) and the breakpoints
 Axis = tuple[str | None, np.ndarray]
@@ -203,11 +204,11 @@ class DaveParser:
     def parse(self) -> DaveFile | None:
         try:
             root = parse_xml(self.path)
-        except OSError as exc:
-            self.err(None, f"cannot read file: {exc.strerror}", "io")
+        except UnsafeFile as exc:
+            self.err(None, str(exc), "io")
             return None
         except XMLSyntaxError as exc:
-            self.issues.append(Issue(str(exc), str(self.path), exc.line, exc.col, (), "xml_syntax"))
+            self.issues.append(Issue(str(exc), str(self.path), exc.line, exc.col, (), exc.code))
             return None
         if root.tag != "DAVEfunc":
             self.err(root, f"root element is <{root.tag}>, not <DAVEfunc> (only DAVEfunc models can be imported)",

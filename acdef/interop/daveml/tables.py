@@ -11,6 +11,7 @@ functions, with the nearest data point outside the convex hull (see
 from __future__ import annotations
 
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
@@ -56,6 +57,7 @@ class TableLowering:
         self.bpsets: dict[tuple[str, str], str] = {}
         self.bp_defs: dict[str, dict[str, Any]] = {}
         self.helpers: dict[str, dict[str, str]] = {}  # extra variables (ungridded nearest-point)
+        self.nodes: dict[str, tuple[Path, XNode | None]] = {}  # table, breakpoint set or helper -> its element
 
     def gridded_call(self, f: DaveFile, fn: DFunc, t: DGrid, args: list[str], deps: set[str]) -> str:
         modes, out = [], []
@@ -130,6 +132,7 @@ class TableLowering:
             tdef["description"] = desc
         tdef["source"] = self.source(f, refs, t.node)
         self.table_defs[name] = tdef
+        self.nodes[name] = (f.path, t.node)
         self.table_bps[name] = bpn
         return name
 
@@ -144,6 +147,7 @@ class TableLowering:
                 d["units"] = units
             d["source"] = self.source(f, t.refs, node)
             self.bp_defs[name] = d
+            self.nodes[name] = (f.path, node)
         return self.bpsets[key]
 
     def ungridded_call(self, f: DaveFile, fn: DFunc, t: DUngrid, args: list[str], deps: set[str]) -> str:
@@ -206,6 +210,7 @@ class TableLowering:
                                "description": f"ungridded table '{t.key}' ({t.name}): value of the nearest data point"
                                               " (used outside the convex hull of the points)", "_source": src}
         deps.update({"X:" + dname, "X:" + nname})
+        self.nodes[dname] = self.nodes[nname] = (f.path, t.node)
         self.notes.append(f"{f.path.name}: function '{fn.name}' interpolates ungridded table '{t.key}' ({len(X)}"
                           f" points, {len(tri.simplices)} Delaunay simplices) as a piecewise-affine expression")
         return f"piecewise({', '.join(parts)}, {nname})"

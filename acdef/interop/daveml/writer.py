@@ -20,16 +20,27 @@ from acdef.format.schema import FILES
 from acdef.interop.daveml.bind import Doc
 from acdef.interop.daveml.documents import DaveImport
 from acdef.io.atomic import atomic_write
+from acdef.io.untrusted import display
 
 
 class _Dumper(yaml.SafeDumper):  # type: ignore[misc]  # PyYAML has no type hints: SafeDumper is Any
     """SafeDumper with acdef's layout: long strings folded, number rows and small numeric maps inline."""
 
 
+#: characters YAML 1.1 reads as line breaks besides \n and \r: PyYAML writes them raw outside double quotes,
+#: and reading folds them into a space or a newline, so a string holding one is always double-quoted
+_YAML11_BREAKS = frozenset("\x85\u2028\u2029")
+
+
 def _str(dumper: yaml.SafeDumper, s: str) -> Any:
-    style = ">" if len(s) > 100 and "\n" not in s else None
+    """Any text as a scalar that reads back identically: folded when long, literal when it has
+    newlines, double-quoted (with escapes) when it holds a YAML 1.1 line break; PyYAML itself falls
+    back to double quotes for control characters and for what a block scalar cannot hold."""
+    style: str | None = ">" if len(s) > 100 and "\n" not in s else None
     if "\n" in s:
         style = "|"
+    if not _YAML11_BREAKS.isdisjoint(s):
+        style = '"'
     return dumper.represent_scalar("tag:yaml.org,2002:str", s, style=style)
 
 
@@ -51,9 +62,10 @@ _Dumper.add_representer(dict, _dict)
 
 
 def dump_yaml(doc: Doc, header: str = "") -> str:
-    """``doc`` as YAML text, ``header`` lines first as ``#`` comments."""
+    """``doc`` as YAML text, ``header`` lines first as ``#`` comments (characters a YAML comment
+    cannot hold, such as control characters in a file name, shown escaped)."""
     body: str = yaml.dump(doc, Dumper=_Dumper, sort_keys=False, width=110, allow_unicode=True)
-    lines = "".join(f"# {ln}".rstrip() + "\n" for ln in header.splitlines()) if header else ""
+    lines = "".join(f"# {display(ln)}".rstrip() + "\n" for ln in header.splitlines()) if header else ""
     return lines + body
 
 
@@ -64,6 +76,52 @@ def schema_ref(kind: str, path: str | Path) -> str:
     return os.path.relpath(SCHEMA_DIR / FILES[kind], Path(path).resolve().parent)
 
 
+def _validate(res: DaveImport, out: Path, docs: list[tuple[Path, str, str, Doc]]) -> None:
+    """Load the documents from a temporary copy (and run the check cases); raise :class:`ModelError`
+    with the problems moved onto the DAVE-ML elements they come from (:mod:`.origins`)."""
+    from acdef.compile import build
+    from acdef.dynamics.checkcases import run_checks
+
+    with tempfile.TemporaryDirectory() as tmp:
+        # the same layout as the targets, below a folder deep enough for any '../' in the paths
+        rels = [Path(os.path.relpath(p.resolve(), out.resolve().parent)) for p, _, _, _ in docs]
+        depth = max(sum(part == ".." for part in r.parts) for r in rels)
+        base = Path(tmp).joinpath(*(["d"] * depth))
+        probes: dict[Path, tuple[Path, str, Doc]] = {}
+        for rel, (target, body, key, doc) in zip(rels, docs):
+            probe = Path(os.path.normpath(base / rel))
+            probe.parent.mkdir(parents=True, exist_ok=True)
+            probe.write_text(body, encoding="utf-8")
+            probes[probe.resolve()] = (target, key, doc)
+        probe = base / out.name
+        try:
+            if res.aircraft is not None:
+                results, issues = run_checks(build.load(probe))
+                res.failed_checks = [r for r in results if not r.passed]
+            else:
+                issues = build.validate_engine_file(probe)
+        except ModelError as exc:
+            issues = exc.issues
+        if issues:
+            raise ModelError([_relocate(i, res, probes, Path(tmp), out) for i in issues])
+
+
+def _relocate(issue: Issue, res: DaveImport, probes: dict[Path, tuple[Path, str, Doc]], tmp: Path,
+              out: Path) -> Issue:
+    """An issue found in a temporary copy, pointing at the DAVE-ML source instead (never at the copy)."""
+    try:
+        hit = probes.get(Path(issue.file).resolve())
+    except (OSError, ValueError):
+        hit = None
+    target, key, doc = hit or next(iter(probes.values()))
+    message = issue.message
+    for probe, (t, _, _) in probes.items():  # temporary paths in the text name the targets
+        message = message.replace(str(probe), str(t))
+    message = message.replace(str(tmp.resolve()), str(out.parent)).replace(str(tmp), str(out.parent))
+    issue = Issue(message, str(target), 0, 0, issue.loc, issue.code)
+    return issue if res.origins is None else res.origins.relocate(issue, key, doc, target)
+
+
 def write_import(res: DaveImport, out: str | Path, engine_out: Mapping[str, str | Path] | None = None,
                  header: str = "", validate: bool = True) -> list[Path]:
     """Write the aircraft (or engine) YAML and engine files atomically; with ``validate``, build the
@@ -72,46 +130,24 @@ def write_import(res: DaveImport, out: str | Path, engine_out: Mapping[str, str 
         return dump_yaml(doc, f"yaml-language-server: $schema={schema_ref(doc['kind'], path)}\n" + header)
 
     out = Path(out)
-    docs: list[tuple[Path, str]] = []
+    docs: list[tuple[Path, str, str, Doc]] = []  # (target, text, origins key, document)
     if res.aircraft is not None:
-        docs.append((out, text(res.aircraft, out)))
+        docs.append((out, text(res.aircraft, out), "", res.aircraft))
         for eng in res.aircraft.get("engines", []):
             doc = res.engines.get(eng["name"])
             if doc is not None:
                 target = Path((engine_out or {}).get(eng["name"]) or (out.parent / eng["file"]))
-                docs.append((target, text(doc, target)))
+                docs.append((target, text(doc, target), f"engine:{eng['name']}", doc))
     else:
         if len(res.engines) != 1:
             raise ModelError([Issue("several engines and no aircraft: import each propulsion file on its own",
                                     str(out), 0, 0, (), "no_model")])
-        docs.append((out, text(next(iter(res.engines.values())), out)))
+        name, doc = next(iter(res.engines.items()))
+        docs.append((out, text(doc, out), f"engine:{name}", doc))
     if validate:
-        from acdef.compile import build
-
-        with tempfile.TemporaryDirectory() as tmp:
-            # the same layout as the targets, below a folder deep enough for any '../' in the paths
-            rels = [Path(os.path.relpath(p.resolve(), out.resolve().parent)) for p, _ in docs]
-            depth = max(sum(part == ".." for part in r.parts) for r in rels)
-            base = Path(tmp).joinpath(*(["d"] * depth))
-            for rel, (_, body) in zip(rels, docs):
-                target = Path(os.path.normpath(base / rel))
-                target.parent.mkdir(parents=True, exist_ok=True)
-                target.write_text(body, encoding="utf-8")
-            probe = base / out.name
-            if res.aircraft is not None:
-                b = build.load(probe)
-                from acdef.dynamics.checkcases import run_checks
-
-                results, issues = run_checks(b)
-                if issues:
-                    raise ModelError(issues)
-                res.failed_checks = [r for r in results if not r.passed]
-            else:
-                issues = build.validate_engine_file(probe)
-                if issues:
-                    raise ModelError(issues)
+        _validate(res, out, docs)
     written: list[Path] = []
-    for p, body in docs:
+    for p, body, _, _ in docs:
         p.parent.mkdir(parents=True, exist_ok=True)
         atomic_write(p, body.encode("utf-8"))
         written.append(p)

@@ -1,7 +1,11 @@
 """The one XML reader of the DAVE-ML code: :mod:`xml.parsers.expat` into located :class:`XNode` trees.
 
 Every element remembers the 1-based line and column of its start tag, so that every problem is
-reported as ``file:line:col``.  External DTDs are never fetched.
+reported as ``file:line:col``.  External DTDs are never fetched.  Elements nest at most
+:data:`acdef.io.limits.MAX_NESTING` deep (deeper is an :class:`XMLSyntaxError` at the first element
+too deep, code ``too_deep``), so that everything that walks a tree by recursion -- MathML
+translation and evaluation, the DTD validator, the writer -- stays far inside Python's stack.
+Files are read through :func:`acdef.io.untrusted.read_bytes` (regular files, bounded size).
 
 Two readings of the same text:
 
@@ -18,6 +22,9 @@ import xml.parsers.expat
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from acdef.io.limits import MAX_NESTING
+from acdef.io.untrusted import read_bytes
 
 
 @dataclass(eq=False)
@@ -45,10 +52,16 @@ class XNode:
 
     def itertext(self) -> str:
         """All character data inside, comments excluded (as ElementTree's itertext)."""
-        out = [self.text]
-        for c in self.children:
-            out.append(c.itertext())
-            out.append(c.tail)
+        out: list[str] = []
+        todo: list[XNode | str] = [self]
+        while todo:  # depth-first with an explicit stack: a node, then its children, then their tails
+            top = todo.pop()
+            if isinstance(top, str):
+                out.append(top)
+                continue
+            out.append(top.text)
+            for c in reversed(top.children):
+                todo += [c.tail, c]
         return "".join(out)
 
     def own_text(self) -> str:
@@ -56,17 +69,21 @@ class XNode:
         return self.text + "".join(c.tail for c in self.children)
 
     def iter(self) -> Iterator[XNode]:
-        yield self
-        for c in self.children:
-            yield from c.iter()
+        """This element and every element inside it, in document order."""
+        todo = [self]
+        while todo:
+            n = todo.pop()
+            yield n
+            todo += reversed(n.children)
 
 
 class XMLSyntaxError(Exception):
-    """Not well-formed XML, at 1-based ``line``/``col``."""
+    """Not well-formed XML (``code`` ``xml_syntax``) or nested too deeply (``too_deep``), at
+    1-based ``line``/``col``."""
 
-    def __init__(self, message: str, line: int, col: int):
+    def __init__(self, message: str, line: int, col: int, code: str = "xml_syntax"):
         super().__init__(message)
-        self.line, self.col = line, col
+        self.line, self.col, self.code = line, col, code
 
 
 def _local(name: str) -> tuple[str, str]:
@@ -82,6 +99,10 @@ def parse_xml_bytes(data: bytes, namespaces: bool = True) -> XNode:
     root: list[XNode] = []
 
     def start(name: str, attrs: dict[str, str]) -> None:
+        if len(stack) >= MAX_NESTING:
+            raise XMLSyntaxError(f"elements nest more than {MAX_NESTING} deep (the limit for DAVE-ML and MathML;"
+                                 " split the expression into variables)", p.CurrentLineNumber,
+                                 p.CurrentColumnNumber + 1, "too_deep")
         ns, tag = _local(name) if namespaces else ("", name)
         attrib = {_local(k)[1]: v for k, v in attrs.items()} if namespaces else dict(attrs)
         n = XNode(tag, attrib, line=p.CurrentLineNumber, col=p.CurrentColumnNumber + 1, ns=ns)
@@ -113,5 +134,6 @@ def parse_xml_bytes(data: bytes, namespaces: bool = True) -> XNode:
 
 
 def parse_xml(path: str | Path, namespaces: bool = True) -> XNode:
-    """:func:`parse_xml_bytes` of a file (``OSError`` if it cannot be read)."""
-    return parse_xml_bytes(Path(path).read_bytes(), namespaces)
+    """:func:`parse_xml_bytes` of a file (:class:`~acdef.io.untrusted.UnsafeFile` if it is not a
+    regular file, is over the size limit or cannot be read)."""
+    return parse_xml_bytes(read_bytes(path), namespaces)
