@@ -35,9 +35,46 @@ class DirectEvaluator:
         return {k: self.value(self.names.get(k, k) if k not in self.f.vars else k)
                 for k in (want if want is not None else self.f.vars)}
 
+    def needs(self, vid: str) -> list[str]:
+        """The variables ``vid`` reads directly (``<ci>`` of its calculation, its function's inputs)."""
+        d = self.f.vars[vid]
+        if vid in self.inputs:
+            return []
+        if d.calc is not None:
+            return [n.itertext().strip() for n in d.calc.iter() if n.tag == "ci"]
+        fn = self.fn.get(vid)
+        return [i.varID for i in fn.indeps] if fn is not None else []
+
     def value(self, vid: str) -> float:
+        """The value of variable ``vid`` (``KeyError`` for an unknown one or an input with no value,
+        ``ValueError`` for a dependency cycle)."""
         if vid in self.memo:
             return self.memo[vid]
+        # what vid needs is evaluated first, deepest first, with an explicit stack: a chain of
+        # thousands of variables then costs no Python recursion
+        order: list[str] = []
+        state: dict[str, int] = {}  # 1: on the path, 2: ordered
+        stack: list[tuple[str, bool]] = [(vid, False)]
+        while stack:
+            v, done = stack.pop()
+            if done:
+                state[v] = 2
+                order.append(v)
+                continue
+            if state.get(v) == 2 or v in self.memo:
+                continue
+            if state.get(v) == 1:
+                raise ValueError(f"dependency cycle through '{v}'")
+            if v not in self.f.vars:
+                raise KeyError(f"'{v}' names no <variableDef>")
+            state[v] = 1
+            stack.append((v, True))
+            stack += [(w, False) for w in reversed(self.needs(v)) if state.get(w) != 2 and w not in self.memo]
+        for v in order:
+            self.memo[v] = self._value(v)
+        return self.memo[vid]
+
+    def _value(self, vid: str) -> float:
         d = self.f.vars[vid]
         if vid in self.inputs:
             x = self.inputs[vid]
@@ -53,7 +90,6 @@ class DirectEvaluator:
             x = max(x, d.vmin)
         if d.vmax is not None:
             x = min(x, d.vmax)
-        self.memo[vid] = x
         return x
 
     def table(self, fn: DFunc) -> float:
