@@ -56,13 +56,9 @@ def unsupported(node: XNode, why: str) -> MathMLError:
 def fmt(v: float) -> str:
     """A float as acdef/DAVE-ML text that reads back to the same double."""
     v = float(v)
-    if math.isnan(v):
-        return "nan"
-    if math.isinf(v):
-        return "inf" if v > 0 else "-inf"
-    if v == int(v) and abs(v) < 1e15:
-        return repr(float(int(v)))
-    return repr(v)
+    if not math.isfinite(v):
+        return "nan" if v != v else "inf" if v > 0 else "-inf"
+    return repr(float(int(v))) if v == int(v) and abs(v) < 1e15 else repr(v)
 
 
 def cn_value(node: XNode) -> float:
