@@ -189,8 +189,7 @@ def test_escape_gives_well_formed_xml_that_reads_back_as_the_visible_text(s):
     doc = f'<r a="{escape(s, True, "<r a>", warnings)}">{escape(s, False, "<r>", warnings)}</r>'
     for root in (ET.fromstring(doc.encode("utf-8")), parse_xml_bytes(doc.encode("utf-8"))):
         assert root.attrib["a"] == _visible(s)
-        text = root.text if isinstance(root, ET.Element) else root.text
-        assert (text or "") == _visible(s)
+        assert (root.text or "") == _visible(s)
     assert bool(warnings) == bool(NOT_XML.search(s))
 
 
@@ -298,6 +297,18 @@ def test_validation_errors_point_at_the_dml_element(tmp_path, case):
         assert i.file == str(p) and i.line == line and i.col >= 1, str(i)
         assert "(in the imported imported.yaml)" in i.message and ".".join(map(str, i.loc)).startswith(field)
     assert "tmp" not in str(ei.value).replace(str(tmp_path), "") and not out.exists()
+
+
+def test_validation_errors_in_the_engine_document_point_at_the_propulsion_file(tmp_path):
+    prop = tmp_path / "prop.dml"
+    prop.write_text(HEAD + var("PLA", "powerLeverAngle", "pct", extra=INPUT) + var("k", attrs='initialValue="1e400"')
+                    + var("T", "thrustBodyForce_X", "lbf", calc=ap("times", ci("PLA"), ci("k")), extra="<isOutput/>")
+                    + "</DAVEfunc>\n")
+    with pytest.raises(ModelError) as ei:
+        run_import([_dml(tmp_path, ""), prop], tmp_path / "ac.yaml")
+    (i,) = ei.value.issues
+    assert (i.file, i.line, i.loc) == (str(prop), 11, ("constants", 0, "values", "k"))
+    assert "(in the imported ac-engine.yaml)" in i.message
 
 
 def test_values_from_the_overlay_or_set_are_reported_as_theirs(tmp_path):
