@@ -67,14 +67,15 @@ def write(node: XNode, warnings: list[str] | None = None, indent: int = 0, step:
         raise NestingError(f"{within or 'the document'}: its XML would nest more than {MAX_NESTING} elements deep,"
                            " deeper than DAVE-ML files are read (split the expression into variables)")
     pad = " " * indent
-    attrs = "".join(f' {k}="{escape(v, True, f"<{node.tag} {k}>", warnings)}"' for k, v in node.attrib.items())
+    of = f" of {within}" if within else ""
+    attrs = "".join(f' {k}="{escape(v, True, f"<{node.tag} {k}>{of}", warnings)}"' for k, v in node.attrib.items())
     if not node.children:
         if node.text == "":
             return f"{pad}<{node.tag}{attrs}/>\n"
-        return f"{pad}<{node.tag}{attrs}>{escape(node.text, False, f'<{node.tag}>', warnings)}</{node.tag}>\n"
+        return f"{pad}<{node.tag}{attrs}>{escape(node.text, False, f'<{node.tag}>{of}', warnings)}</{node.tag}>\n"
     out = [f"{pad}<{node.tag}{attrs}>"]
     if node.text.strip():
-        out.append(escape(node.text.strip(), False, f"<{node.tag}>", warnings))
+        out.append(escape(node.text.strip(), False, f"<{node.tag}>{of}", warnings))
     out.append("\n")
     for c in node.children:
         out.append(write(c, warnings, indent + step, step, depth + 1, within))
