@@ -47,6 +47,7 @@ from acdef.errors import Issue, ModelError
 from acdef.format.model import VariableDef
 from acdef.interop.daveml.importer import MARK
 from acdef.interop.daveml.mathml import XNode, apply, ci, cn, el, fmt
+from acdef.interop.daveml.xmlwrite import NestingError
 from acdef.ir.ops import REGISTRY
 
 DAVEML_NS = "http://daveml.org/2010/DAVEML"
@@ -686,6 +687,9 @@ def export_daveml(aircraft: str | Path, sets: dict[str, Any] | None = None) -> t
     """DAVE-ML 2.0 text of an aircraft (bundled name or YAML path) and the export warnings."""
     built = build.load(aircraft, sets)
     x = Exporter(built)
-    root = x.run()
-    text = '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n' + DOCTYPE + "\n" + M.write(root)
+    try:  # what DAVE-ML cannot hold (an expression nested too deeply) is an error naming the file
+        root = x.run()
+        text = '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n' + DOCTYPE + "\n" + M.write(root, x.warnings)
+    except (M.MathMLError, NestingError) as exc:
+        raise ModelError([Issue(f"cannot be exported to DAVE-ML: {exc}", str(built.path), code="daveml")]) from None
     return text, x.warnings
