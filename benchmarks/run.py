@@ -487,19 +487,19 @@ def main(argv=None) -> int:
             ("HL20_aero.dml import + write + validate", "daveml_import_write_validate_hl20_s", "s")]
     for label, key, unit in rows:
         v = r.get(key)
-        print(f"  {label:<32} {('%.3f' % v) if v is not None else 'n/a':>12} {unit}")
+        print(f"  {label:<32} {(f'{v:.3f}') if v is not None else 'n/a':>12} {unit}")
     if r.get("jsbsim_reason"):
         print("  JSBSim:", r["jsbsim_reason"])
     if "paired_median_ratio_jsbsim_over_c_rk4" in r:
-        print("  JSBSim step / generated C RK4 step (100 s trajectory via ctypes), median of interleaved pairs: %.2f"
-              % r["paired_median_ratio_jsbsim_over_c_rk4"])
-        print("  JSBSim step / hand C RK4 step (best): %.2f" % r["ratios"]["jsbsim_step_over_hand_c_rk4"])
+        print("  JSBSim step / generated C RK4 step (100 s trajectory via ctypes), median of interleaved pairs:"
+              f" {r['paired_median_ratio_jsbsim_over_c_rk4']:.2f}")
+        print("  JSBSim step / hand C RK4 step (best): {:.2f}".format(r["ratios"]["jsbsim_step_over_hand_c_rk4"]))
     if "paired_median_ratio_rk4" in r:
-        print("  generated / hand C, median of interleaved pairs: deriv %.3f, RK4 step %.3f"
-              % (r["paired_median_ratio_deriv"], r["paired_median_ratio_rk4"]))
-    print("  hand vs generated C: deriv max rel diff %.3g, 10 s trajectory %.3g"
-          % (r.get("hand_vs_generated_deriv_max_rel", float("nan")), r.get("hand_vs_generated_traj_max_rel",
-                                                                             float("nan"))))
+        print(f"  generated / hand C, median of interleaved pairs: deriv {r['paired_median_ratio_deriv']:.3f},"
+              f" RK4 step {r['paired_median_ratio_rk4']:.3f}")
+    nan = float("nan")
+    print(f"  hand vs generated C: deriv max rel diff {r.get('hand_vs_generated_deriv_max_rel', nan):.3g},"
+          f" 10 s trajectory {r.get('hand_vs_generated_traj_max_rel', nan):.3g}")
     for name, tg in r["targets"].items():
         status = "n/a" if tg["met"] is None else ("met" if tg["met"] else "MISSED")
         v = "n/a" if tg["value"] is None else f"{tg['value']:.3f}"

@@ -112,8 +112,9 @@ def checks(ref: Path) -> str:
     for dml, extra in (("F16_aero.dml", {"xcg": 0.35}), ("F16_prop.dml", {})):
         root = ET.parse(ref / dml).getroot()
         for s in root.iter(f"{{{NS['d']}}}staticShot"):
-            sig = lambda blk: [(x.find("d:signalName", NS).text.strip(), x.find("d:signalValue", NS).text.strip(),
-                                x.find("d:tol", NS)) for x in s.find(blk, NS)]
+            def sig(blk, shot=s):
+                return [(x.find("d:signalName", NS).text.strip(), x.find("d:signalValue", NS).text.strip(),
+                         x.find("d:tol", NS)) for x in shot.find(blk, NS)]
             ins = {AERO_IN[n]: float(v) for n, v, _ in sig("d:checkInputs")}
             ins.update(extra)
             exp = [(AERO_OUT[n], float(v), float(t.text)) for n, v, t in sig("d:checkOutputs") if n in AERO_OUT]

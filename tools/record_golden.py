@@ -54,10 +54,7 @@ def evaluate_all(name: str, x: np.ndarray, u: np.ndarray) -> dict[str, tuple[np.
         errs = []
         for k in range(len(x)):
             try:
-                if be is None:
-                    r = plant.evaluate(x[k], u[k])
-                else:
-                    r = be.outputs(x[k], u[k])
+                r = plant.evaluate(x[k], u[k]) if be is None else be.outputs(x[k], u[k])
                 vals[k] = [float(np.asarray(r[n])) for n in names]
                 errs.append("")
             except EvaluationError as exc:
@@ -81,7 +78,7 @@ def main() -> int:
         meta = {"outputs": list(plant.program.outputs)}
         if any(e for _, errs in res.values() for e in errs):
             raise SystemExit(f"{name}: a recorded point errs; choose points inside every 'error' table axis")
-        for kind, (vals, errs) in res.items():
+        for kind, (vals, _errs) in res.items():
             arrays[kind] = vals
         np.savez_compressed(GOLDEN / f"{name}.npz", **arrays)
         (GOLDEN / f"{name}.json").write_text(json.dumps(meta, indent=0) + "\n")

@@ -54,7 +54,8 @@ for name, sets, kw in cases:
         tr = simulate(pl, r.x, t, U)
         a = np.degrees(tr.x[:, 1])
         out.append(f"| 1-deg doublet, 10 s (rk2) | finite: {bool(np.all(np.isfinite(tr.x)))}; alpha"
-                   f" {a.min():.2f}..{a.max():.2f} deg; nz {tr.outputs['nz'].min():.2f}..{tr.outputs['nz'].max():.2f} g;"
+                   f" {a.min():.2f}..{a.max():.2f} deg;"
+                   f" nz {tr.outputs['nz'].min():.2f}..{tr.outputs['nz'].max():.2f} g;"
                    f" final vt {tr.x[-1, 0]:.1f} ft/s |")
     out.append("")
 Path(__file__).resolve().parent.parent.joinpath("docs", "trims.md").write_text("\n".join(out))

@@ -50,7 +50,8 @@ def jacobian(f: Residual, z: FloatArray, f_len: int, rel_step: float = 1e-6) -> 
         zp, zm = z.copy(), z.copy()
         zp[j] += d
         zm[j] -= d
-        J[:, j] = (f(zp) - f(zm)) / (2 * d)
+        with np.errstate(invalid="ignore", over="ignore"):  # non-finite residuals are the caller's to report
+            J[:, j] = (f(zp) - f(zm)) / (2 * d)
     return J
 
 
