@@ -190,9 +190,9 @@ def test_trim_user_errors_are_one_line_with_exit_2(capsys):
     from acdef.cli.main import main
 
     for argv, line in [
-        (["--free", "alpha,bogus"], "acdef: error: --free/--fix: unknown or held name 'bogus'"),
-        (["--fix", "bogus=1"], "acdef: error: --free/--fix: unknown or held name 'bogus'"),
-        (["--free", "alpha,power"], "acdef: error: --free/--fix: power is held at its trim value (P_a = P_c)"
+        (["--free", "alpha,bogus"], "acdef: error: --free/--fix: unknown name 'bogus'"),
+        (["--fix", "bogus=1"], "acdef: error: --free/--fix: unknown name 'bogus'"),
+        (["--free", "alpha,power"], "acdef: error: --free: power is held at its trim value (P_a = P_c)"
                                     " and cannot be free"),
         (["--free", "alpha,theta", "--fix", "alpha=0.1"], "acdef: error: trim: alpha: both free and fixed"),
         (["--fix", "elevator=99"], "acdef: error: trim: fixed elevator = 99 is outside its limits [-25, 25]"),

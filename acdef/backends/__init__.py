@@ -29,7 +29,7 @@ def generate_c(model: Any) -> tuple[str, str]:
 
 def write(model: Any, target: str, outdir: str | Path) -> list[Path]:
     """Write the generated files for ``target`` ("numpy" or "c") into ``outdir``; returns the paths."""
-    from acdef.io.atomic import atomic_write
+    from acdef.io.atomic import atomic_write_all
 
     spec = spec_of(model)
     outdir = Path(outdir)
@@ -42,11 +42,8 @@ def write(model: Any, target: str, outdir: str | Path) -> list[Path]:
         files = {f"{base}.h": h, f"{base}.c": c}
     else:
         raise ValueError(f"unknown target '{target}' (choose numpy or c)")
-    out = []
-    for name, text in files.items():
-        atomic_write(outdir / name, text.encode())
-        out.append(outdir / name)
-    return out
+    atomic_write_all({outdir / name: text.encode() for name, text in files.items()})  # all or none
+    return [outdir / name for name in files]
 
 
 def backend(model: Any, name: str, outputs: list[str] | None = None):

@@ -3,13 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
-from acdef.cli.options import emit, integers, load_plant, run_trim, trim_obj, trim_text
+from acdef.cli.options import (check_inputs, check_outputs, emit, err, integers, load_plant, run_trim, trim_obj,
+                               trim_text)
 from acdef.dynamics import inputs
 from acdef.dynamics.plant import Plant
 from acdef.errors import UsageError
@@ -20,7 +18,7 @@ def cmd_trim(args: argparse.Namespace) -> int:
     res = run_trim(pl, args)
     emit(args, trim_obj(pl, res), trim_text(pl, res))
     if not res.converged:
-        print(f"acdef: error: {res.message}", file=sys.stderr)
+        err(f"acdef: error: {res.message}")
         return 1
     return 0
 
@@ -58,12 +56,20 @@ def cmd_linearize(args: argparse.Namespace) -> int:
 
 
 def _input_spec(args: argparse.Namespace) -> inputs.InputSpec:
-    """The --doublet / --step / --pulse / --input choice (at most one: argparse enforces it)."""
+    """The --doublet / --step / --pulse / --input choice (at most one: argparse enforces it), checked."""
     pattern = integers(args.pattern, "--pattern", (1, 1))
     for kind in ("doublet", "step", "pulse"):
         if getattr(args, kind):
-            return inputs.InputSpec(kind, getattr(args, kind), args.amplitude, args.width, pattern, args.delay)
-    return inputs.InputSpec("file", path=args.input) if args.input else inputs.InputSpec("hold")
+            spec = inputs.InputSpec(kind, getattr(args, kind), args.amplitude, args.width, pattern, args.delay)
+            duration = inputs.DEFAULT_DURATION if args.duration is None else args.duration
+            inputs.samples(args.dt, duration)
+            spec.check_timing(args.dt, duration)
+            return spec
+    if args.input:
+        check_inputs({"--input": args.input})
+        return inputs.InputSpec("file", path=args.input)
+    inputs.samples(args.dt, inputs.DEFAULT_DURATION if args.duration is None else args.duration)
+    return inputs.InputSpec("hold")
 
 
 def cmd_sim(args: argparse.Namespace) -> int:
@@ -72,20 +78,16 @@ def cmd_sim(args: argparse.Namespace) -> int:
     from acdef.io.csvout import write_csv
     from acdef.io.plot import plot_bytes, plot_formats
 
-    pl = load_plant(args)
-    for opt in ("out", "plot"):
-        p = getattr(args, opt)
-        if p and not Path(p).resolve().parent.is_dir():
-            raise UsageError(f"--{opt}: directory of '{p}' does not exist")
+    # every option is checked before the model is loaded, trimmed or flown
+    check_outputs({"--out": args.out, "--plot": args.plot})
     fmt = Path(args.plot).suffix.lstrip(".").lower()
     if args.plot and fmt not in plot_formats():
         raise UsageError(f"--plot: cannot write '.{fmt}' files (use one of {', '.join(sorted(plot_formats()))})")
     spec = _input_spec(args)
+    pl = load_plant(args)
     res = run_trim(pl, args).require_converged("cannot start from trim: ")
     t, U = inputs.control_history(spec, res.u, pl.control_names, pl.control_symbols, args.dt, args.duration)
     traj = simulate(pl, res.x, t, U, args.method, deriv=_backend(pl, args.backend))
-    if not np.all(np.isfinite(traj.x)):
-        print("acdef: warning: the simulation produced non-finite states", file=sys.stderr)
     image = None
     if args.plot:
         unit = pl.control_units[pl.index(spec.control)[1]] if spec.control else ""
@@ -94,11 +96,18 @@ def cmd_sim(args: argparse.Namespace) -> int:
         write_csv(traj, args.out)
     if image is not None:
         atomic_write(args.plot, image)
+    rows = len(traj.t)
     final = dict(zip(pl.state_names, traj.x[-1].tolist()))
-    obj = {"aircraft": pl.name, "rows": len(t), "method": args.method, "out": args.out, "plot": args.plot,
-           "trim": trim_obj(pl, res), "final_state": final}
-    emit(args, obj, f"{pl.name}: {len(t)} samples, {args.method}, dt {args.dt:g} s"
+    obj = {"aircraft": pl.name, "rows": rows, "method": args.method, "out": args.out, "plot": args.plot,
+           "trim": trim_obj(pl, res), "final_state": final,
+           "non_finite": None if traj.non_finite is None else vars(traj.non_finite)}
+    emit(args, obj, f"{pl.name}: {rows} samples, {args.method}, dt {args.dt:g} s"
                     + (f" -> {args.out}" if args.out else "") + (f", {args.plot}" if args.plot else ""))
+    if traj.non_finite is not None:
+        kept = ", ".join(p for p in (args.out, args.plot) if p) or "no file"
+        err(f"acdef: error: the simulation went non-finite: {traj.non_finite}; the {rows} samples before it"
+            f" are written ({kept})")
+        return 1
     return 0
 
 

@@ -3,24 +3,37 @@
 from __future__ import annotations
 
 import argparse
-import sys
+import os
 from pathlib import Path
 
-from acdef.cli.options import emit, load_plant, sets
+from acdef.cli.options import check_inputs, check_outputs, emit, err, load_plant, sets
 from acdef.errors import UsageError
+
+
+def _check_output_dir(opt: str, folder: str) -> None:
+    """An output folder (created if missing, with its parents) must not be a file or have a file on its way."""
+    if "\x00" in folder or folder == "":
+        check_outputs({opt: folder})
+    p = Path(folder)
+    while not p.exists() and p != p.parent:
+        p = p.parent
+    if p.exists() and not p.is_dir():
+        raise UsageError(f"{opt} '{folder}': '{p}' exists and is not a directory")
+    if p.exists() and not os.access(p, os.W_OK | os.X_OK):
+        raise UsageError(f"{opt} '{folder}': folder '{p}' is not writable")
 
 
 def cmd_codegen(args: argparse.Namespace) -> int:
     from acdef import backends as codegen
 
     out = Path(args.output)
-    if out.exists() and not out.is_dir():
-        raise UsageError(f"-o: '{out}' exists and is not a directory")
+    _check_output_dir("-o", args.output)
     pl = load_plant(args)
     try:
-        files = codegen.write(pl.built, args.target, out)
+        files = codegen.write(pl.built, args.target, out)  # the .h and .c as a pair, or neither
     except OSError as exc:
-        raise UsageError(f"-o {out}: {exc.strerror or exc}") from None
+        where = exc.filename or out
+        raise OSError(exc.errno, exc.strerror, str(where)) from None
     obj = {"aircraft": pl.name, "target": args.target, "files": [str(f) for f in files]}
     emit(args, obj, "\n".join(str(f) for f in files))
     return 0
@@ -29,10 +42,13 @@ def cmd_codegen(args: argparse.Namespace) -> int:
 def cmd_import_daveml(args: argparse.Namespace) -> int:
     from acdef.interop.daveml import run_import
 
+    for f in args.files:
+        check_inputs({"FILE.dml": f})
+    check_outputs({"-o": args.output, "--engine-out": args.engine_out})
     run = run_import(args.files, args.output, engine_out=args.engine_out, overlay=args.overlay, skip=args.skip or (),
                      internal=not args.no_internal, validate=not args.no_validate, sets=sets(args.set))
     for m in run.messages():
-        print(f"acdef: {m}", file=sys.stderr)
+        err(f"acdef: {m}")
     emit(args, run.summary(), run.report())
     return 1 if run.result.failed_checks else 0
 
@@ -42,17 +58,15 @@ def cmd_export_daveml(args: argparse.Namespace) -> int:
     from acdef.io.atomic import atomic_write
 
     out = Path(args.output)
-    if not out.resolve().parent.is_dir():
-        raise UsageError(f"-o: directory of '{out}' does not exist")
-    if args.dtd and not Path(args.dtd).is_file():
-        raise UsageError(f"--dtd: no such file '{args.dtd}'")
+    check_outputs({"-o": args.output})
+    check_inputs({"--dtd": args.dtd})
     text, warnings = export_daveml(args.aircraft, sets(args.set))
     atomic_write(out, text.encode("utf-8"))
     problems = validate_dtd(out, args.dtd) if args.dtd else []
     for w in warnings:
-        print(f"acdef: warning: {w}", file=sys.stderr)
+        err(f"acdef: warning: {w}")
     for e in problems:
-        print(f"{out}:{e.replace('line ', '', 1).replace(': ', ':0: ', 1)}", file=sys.stderr)
+        err(f"{out}:{e.replace('line ', '', 1).replace(': ', ':0: ', 1)}")
     obj = {"file": str(out), "warnings": warnings, "dtd": args.dtd, "dtd_errors": problems}
     emit(args, obj, f"wrote {out}" + (f" ({'valid' if not problems else f'{len(problems)} DTD errors'} against"
                                       f" {args.dtd})" if args.dtd else ""))

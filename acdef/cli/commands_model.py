@@ -4,17 +4,17 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
 
-from acdef.cli.options import emit, jsonable, load_plant, num, sets, xu_from_args
+from acdef.cli.options import aircraft_path, emit, err, jsonable, load_plant, num, out, sets, xu_from_args
 from acdef.compile import build
 from acdef.errors import ModelError
 from acdef.format.yamlio import load_yaml
+from acdef.io.untrusted import UnsafeFile
 
 
 def cmd_list(args: argparse.Namespace) -> int:
@@ -70,14 +70,14 @@ def cmd_validate(args: argparse.Namespace) -> int:
         entry: dict[str, Any] = {"file": f, "errors": [], "checks": []}
         report.append(entry)
         try:
-            path = Path(f)
+            path = Path(aircraft_path(f))
             data = load_yaml(path).data if path.is_file() else None
             if isinstance(data, dict) and data.get("kind") == "engine":
                 issues = build.validate_engine_file(path)
                 if issues:
                     raise ModelError(issues)
                 if not args.json:
-                    print(f"{f}: ok (engine file)")
+                    out(f"{f}: ok (engine file)")
                 continue
             b = build.load(f, set_values)
             results, issues = run_checks(b)
@@ -88,20 +88,20 @@ def cmd_validate(args: argparse.Namespace) -> int:
             entry["errors"] = [str(i) for i in exc.issues]
             if not args.json:
                 for i in exc.issues:
-                    print(i, file=sys.stderr)
+                    err(i)
                 n = len(exc.issues)
-                print(f"{f}: {n} error{'s' if n != 1 else ''}", file=sys.stderr)
+                err(f"{f}: {n} error{'s' if n != 1 else ''}")
             continue
-        except (OSError, yaml.YAMLError) as exc:
+        except (OSError, yaml.YAMLError, UnsafeFile) as exc:
             failed = True
             entry["errors"] = [f"{f}:0:0: {exc}"]
             if not args.json:
-                print(entry["errors"][0], file=sys.stderr)
+                err(entry["errors"][0])
             continue
         npass = sum(r.passed for r in results)
         for r in results:
-            worst, err = r.worst()
-            entry["checks"].append({"name": r.name, "passed": r.passed, "max_error": err, "worst_output": worst,
+            worst, error = r.worst()
+            entry["checks"].append({"name": r.name, "passed": r.passed, "max_error": error, "worst_output": worst,
                                     "errors": r.errors, "actual": r.actual, "expected": r.expected,
                                     "tolerance": r.tolerance})
             if not args.json:
@@ -109,11 +109,11 @@ def cmd_validate(args: argparse.Namespace) -> int:
                 detail = "" if r.passed else "  " + ", ".join(
                     f"{k}: got {r.actual[k]:.10g}, expected {r.expected[k]:.10g} (|err| {r.errors[k]:.3g} >"
                     f" tol {r.tolerance[k]:.3g})" for k in r.errors if r.errors[k] > r.tolerance[k])
-                print(f"  {status} {r.name}: max |error| {err:.3g} ({worst}){detail}")
+                out(f"  {status} {r.name}: max |error| {error:.3g} ({worst}){detail}")
         if npass != len(results):
             failed = True
         if not args.json:
-            print(f"{f}: valid; checks {npass}/{len(results)} passed")
+            out(f"{f}: valid; checks {npass}/{len(results)} passed")
     if args.json:
         print(json.dumps(report, indent=2, default=jsonable))
     return 1 if failed else 0
@@ -124,8 +124,8 @@ def cmd_eval(args: argparse.Namespace) -> int:
     x, u = xu_from_args(pl, args)
     for c, v in zip(pl.built.controls, u):
         if not (c.min <= v <= c.max):
-            print(f"acdef: warning: {c.name} = {v:g} is outside its limits [{c.min:g}, {c.max:g}]"
-                  " (eval does not saturate)", file=sys.stderr)
+            err(f"acdef: warning: {c.name} = {v:g} is outside its limits [{c.min:g}, {c.max:g}]"
+                " (eval does not saturate)")
     out = pl.evaluate(x, u)
     xdot = [num(out[f"xdot.{s}"]) for s in pl.state_names]
     coeffs = {k: num(out[k]) for k in ("CX", "CY", "CZ", "Cl", "Cm", "Cn")}
@@ -146,6 +146,6 @@ def cmd_eval(args: argparse.Namespace) -> int:
               f"thrust: {g(thrust['total'])} lb",
               "outputs: " + "  ".join(f"{k}={g(outputs[k])}" for k in ("mach", "qbar", "ax", "ay", "az", "nz"))]
     if any(v is None for v in xdot):
-        print("acdef: warning: some derivatives are not finite (nan/inf; JSON null) at this state", file=sys.stderr)
+        err("acdef: warning: some derivatives are not finite (nan/inf; JSON null) at this state")
     emit(args, obj, "\n".join(lines))
     return 0

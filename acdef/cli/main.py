@@ -31,8 +31,10 @@ from acdef import __version__
 from acdef.cli.commands_flight import cmd_linearize, cmd_sim, cmd_trim
 from acdef.cli.commands_interop import cmd_codegen, cmd_export_daveml, cmd_import_daveml
 from acdef.cli.commands_model import cmd_eval, cmd_info, cmd_list, cmd_validate
+from acdef.cli.options import err, finite, nonnegative, positive
 from acdef.dynamics.trim import HeldNameError, NotConvergedError, TrimError, UnknownNameError
 from acdef.errors import EvaluationError, ModelError, UsageError
+from acdef.io.untrusted import UnsafeFile
 
 
 class _Parser(argparse.ArgumentParser):
@@ -74,10 +76,10 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--control", help="name=value,... (names or symbols); applied on top of --u")
 
     trim_opts = _Parser(add_help=False)
-    trim_opts.add_argument("--vt", type=float, help="airspeed, ft/s (default: the file's trim condition)")
-    trim_opts.add_argument("--h", type=float, help="altitude, ft")
-    trim_opts.add_argument("--gamma", type=float, help="flight-path angle, deg")
-    trim_opts.add_argument("--turn-rate", type=float, help="turn rate, deg/s")
+    trim_opts.add_argument("--vt", type=positive, help="airspeed, ft/s (default: the file's trim condition)")
+    trim_opts.add_argument("--h", type=finite, help="altitude, ft")
+    trim_opts.add_argument("--gamma", type=finite, help="flight-path angle, deg")
+    trim_opts.add_argument("--turn-rate", type=finite, help="turn rate, deg/s")
     trim_opts.add_argument("--free", help="comma-separated free states/controls (and 'gamma'); replaces the"
                                           " default set (alpha beta phi theta p q r and every control)")
     trim_opts.add_argument("--fix", help="name=value,... fixed states/controls (removed from the default free set)")
@@ -95,12 +97,12 @@ def make_parser() -> argparse.ArgumentParser:
     src.add_argument("--step", metavar="CONTROL", help="step of --amplitude on this control after --delay")
     src.add_argument("--pulse", metavar="CONTROL", help="single pulse of --amplitude, --width s, after --delay")
     src.add_argument("--input", metavar="FILE.csv", help="time history: time, control columns")
-    p.add_argument("--amplitude", type=float, default=1.0, help="deg (default 1)")
-    p.add_argument("--width", type=float, default=2.0, help="unit pulse width, s (default 2)")
-    p.add_argument("--pattern", help="integer pulse widths, e.g. 1,1 (doublet) or 3,2,1,1")
-    p.add_argument("--delay", type=float, default=3.0, help="s (default 3)")
-    p.add_argument("--dt", type=float, default=0.025, help="time step, s (default 0.025)")
-    p.add_argument("--duration", type=float, default=None, help="s (default 10, or the input file's length)")
+    p.add_argument("--amplitude", type=finite, default=1.0, help="deg (default 1)")
+    p.add_argument("--width", type=positive, default=2.0, help="unit pulse width, s (default 2)")
+    p.add_argument("--pattern", help="positive integer pulse widths, e.g. 1,1 (doublet) or 3,2,1,1")
+    p.add_argument("--delay", type=nonnegative, default=3.0, help="s (default 3)")
+    p.add_argument("--dt", type=positive, default=0.025, help="time step, s (default 0.025)")
+    p.add_argument("--duration", type=positive, default=None, help="s (default 10, or the input file's length)")
     p.add_argument("--method", choices=["euler", "rk2", "rk4", "ab3"], default="rk2",
                    help="integrator (default rk2, as the spec)")
     p.add_argument("--backend", choices=["interp", "numpy", "c"], default="interp",
@@ -144,7 +146,7 @@ def _join_negative_numbers(argv: list[str]) -> list[str]:
 
 
 def _fail(message: str, code: int) -> int:
-    print(f"acdef: error: {message}", file=sys.stderr)
+    err(f"acdef: error: {message}")
     return code
 
 
@@ -163,24 +165,24 @@ def main(argv: list[str] | None = None) -> int:
     except UsageError as exc:
         return _fail(str(exc), 2)
     except UnknownNameError as exc:
-        return _fail(f"--free/--fix: unknown or held name '{exc.name}'", 2)
+        return _fail(f"--free/--fix: unknown name '{exc.name}'", 2)
     except HeldNameError as exc:
-        return _fail(f"--free/--fix: {exc}", 2)
+        return _fail(f"{exc.source}: {exc}", 2)
     except NotConvergedError as exc:
         return _fail(str(exc), 1)
     except TrimError as exc:
         return _fail(f"trim: {exc}", 2)
     except ModelError as exc:
         for i in exc.issues:
-            print(i, file=sys.stderr)
+            err(i)
         return 1
-    except EvaluationError as exc:
+    except (EvaluationError, UnsafeFile) as exc:  # UnsafeFile: an aircraft path that is no readable file
         return _fail(str(exc), 1)
-    except OSError as exc:  # an output that cannot be written, a device that went away
+    except BrokenPipeError:  # before OSError, of which it is one
+        return 0
+    except OSError as exc:  # an output that cannot be written (a full disk), a device that went away
         where = f"{exc.filename}: " if exc.filename else ""
         return _fail(f"{where}{exc.strerror or exc}", 1)
-    except BrokenPipeError:
-        return 0
 
 
 if __name__ == "__main__":

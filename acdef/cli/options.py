@@ -1,12 +1,20 @@
 """Option parsing and output shared by the commands: number lists, name=value pairs, ``--set``,
-the trim options, ``--json`` / text output."""
+the trim options, ``--json`` / text output.
+
+Everything the CLI prints goes through :func:`out` / :func:`err`, which escape control
+characters and terminal escape sequences (:func:`acdef.io.untrusted.display`): names and
+file names come from untrusted model files and must not drive the terminal.
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
 import math
-from typing import Any
+import sys
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, TextIO
 
 import numpy as np
 import yaml
@@ -16,14 +24,70 @@ from acdef.dynamics.plant import FloatArray, Plant
 from acdef.dynamics.trim import TrimResult, trim
 from acdef.errors import UsageError
 from acdef.format.yamlio import safe_load as yaml_value
+from acdef.io.atomic import check_output_path, same_file_twice
+from acdef.io.limits import MAX_INT_DIGITS, MAX_NESTING
+from acdef.io.untrusted import UnsafeFile, check_file, display
+
+# -- printing ------------------------------------------------------------------------------
+
+
+def shown(text: object) -> str:
+    """``text`` safe for a terminal: each line through :func:`display` (line breaks kept)."""
+    return "\n".join(display(line) for line in str(text).split("\n"))
+
+
+def out(text: object) -> None:
+    """Print to standard output, escaped (:func:`shown`)."""
+    _print(text, sys.stdout)
+
+
+def err(text: object) -> None:
+    """Print to standard error, escaped (:func:`shown`)."""
+    _print(text, sys.stderr)
+
+
+def _print(text: object, stream: TextIO) -> None:
+    print(shown(text), file=stream)
+
+
+# -- numbers ----------------------------------------------------------------------------------
+
+def finite(text: str) -> float:
+    """argparse ``type=``: a finite float (nan and inf are option errors naming the option)."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got '{text}'") from None
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"must be a finite number, got '{text}'")
+    return v
+
+
+def positive(text: str) -> float:
+    """argparse ``type=``: a finite float > 0."""
+    v = finite(text)
+    if not v > 0:
+        raise argparse.ArgumentTypeError(f"must be positive, got '{text}'")
+    return v
+
+
+def nonnegative(text: str) -> float:
+    """argparse ``type=``: a finite float >= 0."""
+    v = finite(text)
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"must not be negative, got '{text}'")
+    return v
 
 
 def floats(text: str, what: str) -> list[float]:
-    """``1,2.5,-3`` -> [1.0, 2.5, -3.0]; ``what`` names the option in the error."""
+    """``1,2.5,-3`` -> [1.0, 2.5, -3.0], every value finite; ``what`` names the option in the error."""
     try:
-        return [float(v) for v in text.split(",") if v.strip() != ""]
+        vals = [float(v) for v in text.split(",") if v.strip() != ""]
     except ValueError:
         raise UsageError(f"{what}: expected comma-separated numbers, got '{text}'") from None
+    if not all(math.isfinite(v) for v in vals):
+        raise UsageError(f"{what}: every value must be a finite number, got '{text}'")
+    return vals
 
 
 def pairs(text: str | None, what: str) -> dict[str, float]:
@@ -38,39 +102,120 @@ def pairs(text: str | None, what: str) -> dict[str, float]:
         if k.strip() in out:
             raise UsageError(f"{what}: '{k.strip()}' is given twice")
         try:
-            out[k.strip()] = float(v)
+            value = float(v)
         except ValueError:
             raise UsageError(f"{what}: '{v}' is not a number (in '{item}')") from None
+        if not math.isfinite(value):
+            raise UsageError(f"{what}: '{k.strip()}' must be a finite number, got '{v}'")
+        out[k.strip()] = value
     return out
 
 
+def _check_set_value(text: str) -> str | None:
+    """Why a ``--set`` value is refused before it is built, or None.
+
+    Walks the YAML event stream (which the parser produces without recursion): anchors and
+    aliases are refused (a ``--set`` value never needs them; a recursive one has no end),
+    nesting deeper than :data:`~acdef.io.limits.MAX_NESTING`, and a plain number with more than
+    :data:`~acdef.io.limits.MAX_INT_DIGITS` digits (Python refuses to convert 4,300+).
+    """
+    depth = 0
+    for ev in yaml.parse(text, Loader=yaml.SafeLoader):
+        if isinstance(ev, yaml.AliasEvent) or getattr(ev, "anchor", None):
+            return "anchors and aliases (&, *) are not allowed"
+        if isinstance(ev, yaml.CollectionStartEvent):
+            depth += 1
+            if depth > MAX_NESTING:
+                return f"nested more than {MAX_NESTING} deep"
+        elif isinstance(ev, yaml.CollectionEndEvent):
+            depth -= 1
+        elif isinstance(ev, yaml.ScalarEvent) and ev.style is None:
+            digits = sum(c.isdigit() for c in ev.value)
+            if digits > MAX_INT_DIGITS and all(c in "0123456789_+-.eE" for c in ev.value):
+                return f"a number of {digits} digits (at most {MAX_INT_DIGITS})"
+    return None
+
+
 def sets(items: list[str] | None) -> dict[str, Any]:
-    """``--set path=value`` items -> {path: YAML value}."""
+    """``--set path=value`` items -> {path: YAML value}; a value that cannot be used is a :class:`UsageError`."""
     out: dict[str, Any] = {}
     for it in items or []:
         if "=" not in it:
             raise UsageError(f"--set: expected path=value, got '{it}'")
         k, v = it.split("=", 1)
         try:
-            out[k.strip()] = yaml_value(v)
+            why = _check_set_value(v)
+            if why is None:
+                out[k.strip()] = yaml_value(v)
         except yaml.YAMLError:
             raise UsageError(f"--set {k}: cannot parse value '{v}'") from None
+        except (ValueError, RecursionError) as exc:  # a safety net behind the checks above
+            why = exc.__class__.__name__
+        if why is not None:
+            raise UsageError(f"--set {k}: cannot use the value ({why})")
     return out
 
 
 def integers(text: str | None, what: str, default: tuple[int, ...]) -> tuple[int, ...]:
-    """``3,2,1,1`` -> (3, 2, 1, 1); ``default`` when not given."""
+    """``3,2,1,1`` -> (3, 2, 1, 1), each a positive integer; ``default`` when not given."""
     if not text:
         return default
     try:
-        return tuple(int(v) for v in text.split(","))
+        vals = tuple(int(v) for v in text.split(","))
     except ValueError:
         raise UsageError(f"{what}: expected comma-separated integers, got '{text}'") from None
+    if not all(v > 0 for v in vals):
+        raise UsageError(f"{what}: every value must be a positive integer, got '{text}'")
+    return vals
+
+
+# -- files ------------------------------------------------------------------------------------
+
+def aircraft_path(name: str) -> str:
+    """A bundled name as given; a path checked to be a readable regular file (not a FIFO, device,
+    directory or oversized file) before the model loader opens it (:class:`UnsafeFile` if not).
+
+    The loader (``acdef.format.yamlio``) opens the path itself, so this check runs first; see
+    :func:`acdef.io.untrusted.check_file`.
+    """
+    if "\x00" in name:
+        check_file(name)  # refuses the NUL byte, showing it escaped
+    path = build.resolve_path(name)
+    if path.exists() or path.is_symlink():
+        check_file(path)
+    return name
+
+
+def check_outputs(paths: Mapping[str, str | Path | None]) -> None:
+    """Refuse, before any work, output paths that cannot be written: {option: path} (None or '' for none).
+
+    A missing folder, a directory, or one file named by two options is a :class:`UsageError`
+    naming the option and the path.
+    """
+    given = {opt: p for opt, p in paths.items() if p}
+    for opt, p in given.items():
+        why = check_output_path(p)
+        if why is not None:
+            raise UsageError(f"{opt} '{p}': {why}")
+    twice = same_file_twice(given.values())
+    if twice is not None:
+        opts = [opt for opt, p in given.items() if Path(p).resolve() == Path(twice).resolve()]
+        raise UsageError(f"{' and '.join(opts)} name the same file '{twice}'")
+
+
+def check_inputs(paths: Mapping[str, str | Path | None]) -> None:
+    """Refuse input files that are not readable regular files: {option: path}; a :class:`UsageError`."""
+    for opt, p in paths.items():
+        if p:
+            try:
+                check_file(p)
+            except UnsafeFile as exc:
+                raise UsageError(f"{opt}: {exc}") from None
 
 
 def load_plant(args: argparse.Namespace) -> Plant:
     """The aircraft named by ``args.aircraft`` with ``args.set`` applied."""
-    return Plant(build.load(args.aircraft, sets(args.set)))
+    return Plant(build.load(aircraft_path(args.aircraft), sets(args.set)))
 
 
 def jsonable(o: object) -> Any:
@@ -85,9 +230,9 @@ def jsonable(o: object) -> Any:
 def emit(args: argparse.Namespace, obj: object, text: str) -> None:
     """Print ``obj`` as JSON with ``--json``, else ``text``."""
     if args.json:
-        print(json.dumps(obj, indent=2, default=jsonable))
+        print(json.dumps(obj, indent=2, default=jsonable))  # ASCII: json escapes every control character
     else:
-        print(text)
+        out(text)
 
 
 def num(v: Any) -> float | None:
@@ -104,10 +249,6 @@ def run_trim(pl: Plant, args: argparse.Namespace) -> TrimResult:
     A :class:`~acdef.dynamics.trim.TrimError` propagates (``main`` reports it); the result
     may not have converged.
     """
-    for opt in ("vt", "h", "gamma", "turn_rate"):
-        v = getattr(args, opt)
-        if v is not None and not math.isfinite(v):
-            raise UsageError(f"--{opt.replace('_', '-')}: must be a finite number, got {v}")
     if args.vt is not None and not args.vt > 0:
         raise UsageError(f"--vt: airspeed must be positive, got {args.vt:g}")
     free = [s.strip() for s in args.free.split(",")] if args.free else None

@@ -7,8 +7,10 @@ Times in s; amplitudes in the control's units (deg for surfaces).  Mistakes rais
 
 from __future__ import annotations
 
+import contextlib
 import csv
-from collections.abc import Sequence
+import math
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
@@ -17,6 +19,8 @@ import numpy as np
 import numpy.typing as npt
 
 from acdef.errors import UsageError
+from acdef.io.limits import MAX_CSV_FIELD
+from acdef.io.untrusted import UnsafeFile, read_text
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -27,13 +31,20 @@ MAX_SAMPLES = 10_000_000
 DEFAULT_DURATION = 10.0
 
 
-def time_grid(dt: float, duration: float) -> FloatArray:
-    """0, dt, ..., duration (401 points for dt = 0.025, duration = 10, as the spec)."""
+def samples(dt: float, duration: float) -> int:
+    """How many samples :func:`time_grid` gives; a :class:`UsageError` for a bad or too long run."""
     if not (np.isfinite(dt) and np.isfinite(duration)) or dt <= 0 or duration <= 0:
         raise UsageError(f"--dt and --duration must be positive finite numbers (got {dt:g} and {duration:g})")
-    n = int(round(duration / dt))
-    if n + 1 > MAX_SAMPLES:
-        raise UsageError(f"--duration / --dt gives {n + 1} samples; at most {MAX_SAMPLES} are allowed")
+    steps = duration / dt
+    if not steps + 1 <= MAX_SAMPLES:  # also an overflow to inf
+        raise UsageError(f"--duration {duration:g} / --dt {dt:g} gives {steps + 1:.4g} samples;"
+                         f" at most {MAX_SAMPLES} are allowed")
+    return int(round(steps)) + 1
+
+
+def time_grid(dt: float, duration: float) -> FloatArray:
+    """0, dt, ..., duration (401 points for dt = 0.025, duration = 10, as the spec)."""
+    n = samples(dt, duration) - 1
     grid: FloatArray = np.arange(n + 1, dtype=np.float64) * dt
     return grid
 
@@ -77,14 +88,20 @@ def read_csv(path: str | Path, controls: Sequence[str], symbols: Sequence[str]
     ``delta_<control>`` (increments added to trim).  Returns (t, absolute, increments)."""
     path = Path(path)
     try:
-        with path.open(newline="", encoding="utf-8-sig") as fh:
-            lines = list(fh)
-    except OSError as exc:
-        raise UsageError(f"--input {path}: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise UsageError(f"--input {path}: not a UTF-8 text file") from None
-    rows = [(n, r) for n, r in enumerate(csv.reader(lines), start=1)
-            if r and not lines[n - 1].lstrip().startswith("#")]
+        text = read_text(path, encoding="utf-8-sig")
+    except UnsafeFile as exc:
+        raise UsageError(f"--input {exc}") from None
+    lines = text.splitlines(keepends=True)
+    with _field_limit(MAX_CSV_FIELD):
+        reader = csv.reader(lines)
+        rows: list[tuple[int, list[str]]] = []
+        try:
+            for r in reader:
+                if r and not lines[reader.line_num - 1].lstrip().startswith("#"):
+                    rows.append((reader.line_num, r))
+        except csv.Error as exc:
+            raise UsageError(f"{path}:{reader.line_num}: {exc} (the longest field allowed is"
+                             f" {MAX_CSV_FIELD:,} characters)") from None
     if len(rows) < 3:
         raise UsageError(f"--input {path}: needs a header and at least two rows")
     (hline, head), body = rows[0], rows[1:]
@@ -124,6 +141,16 @@ def read_csv(path: str | Path, controls: Sequence[str], symbols: Sequence[str]
     return t, absolute, delta
 
 
+@contextlib.contextmanager
+def _field_limit(n: int) -> Iterator[None]:
+    """``csv.field_size_limit(n)`` while reading, the previous limit restored after."""
+    old = csv.field_size_limit(n)
+    try:
+        yield
+    finally:
+        csv.field_size_limit(old)
+
+
 InputKind = Literal["hold", "doublet", "step", "pulse", "file"]
 
 
@@ -143,6 +170,29 @@ class InputSpec:
     pattern: tuple[int, ...] = (1, 1)
     delay: float = 3.0  # s
     path: str = ""
+
+    def __post_init__(self) -> None:
+        """Refuse values that would silently give no input (or NaN rows), naming the sim option."""
+        for opt, v in (("amplitude", self.amplitude), ("width", self.width), ("delay", self.delay)):
+            if not math.isfinite(v):
+                raise UsageError(f"--{opt}: must be a finite number, got {v}")
+        if not self.width > 0:
+            raise UsageError(f"--width: must be positive, got {self.width:g}")
+        if self.delay < 0:
+            raise UsageError(f"--delay: must not be negative, got {self.delay:g}")
+        if not self.pattern or not all(isinstance(k, int) and k > 0 for k in self.pattern):
+            raise UsageError(f"--pattern: every value must be a positive integer, got {self.pattern}")
+
+    def check_timing(self, dt: float, duration: float) -> None:
+        """Refuse an input that would not show in a run of ``duration`` s sampled every ``dt`` s."""
+        if self.kind not in ("doublet", "step", "pulse"):
+            return
+        if self.delay >= duration:
+            raise UsageError(f"--delay {self.delay:g} s: the input would start after the run ends"
+                             f" ({duration:g} s)")
+        if self.kind != "step" and round(min(self.pattern) * self.width / dt) < 1:
+            raise UsageError(f"--width {self.width:g} s: a pulse shorter than one time step (--dt {dt:g} s)"
+                             " would give no input")
 
     def describe(self, unit: str = "") -> str:
         """A plot title's words for this input, ``unit`` the control's units."""
@@ -174,6 +224,7 @@ def control_history(spec: InputSpec, u_trim: npt.ArrayLike, controls: Sequence[s
         return t, U
     duration = DEFAULT_DURATION if duration is None else duration
     t = time_grid(dt, duration)
+    spec.check_timing(dt, duration)
     U = np.repeat(u0[None], len(t), axis=0)
     if spec.kind == "hold":
         return t, U

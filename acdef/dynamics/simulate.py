@@ -1,5 +1,8 @@
 """Batch simulation from an operating point: control history in, state and output history out.
 
+A run whose states go non-finite (nan/inf: the step too large, the model left its range) is
+cut at the last finite sample; :attr:`Trajectory.non_finite` says when and in which state.
+
 Files are written by :mod:`acdef.io.csvout` (``write_csv(trajectory, path)``) and
 :mod:`acdef.io.plot` (``write_plot(trajectory, path)``), which take a :class:`Trajectory`.
 """
@@ -23,6 +26,19 @@ FloatArray = npt.NDArray[np.float64]
 DERIVED_COLUMNS = ("mach", "qbar", "nz", "ax", "ay", "az", "gamma", "alpha_deg", "beta_deg", "thrust")
 
 
+@dataclass(frozen=True)
+class NonFinite:
+    """Where a run went non-finite: the first sample with a nan/inf state."""
+
+    time: float  # s
+    state: str  # the first state (in state order) that is not finite there
+    value: float  # its value (nan, inf or -inf)
+    sample: int  # index of that sample in the full time grid
+
+    def __str__(self) -> str:
+        return f"state '{self.state}' became {self.value} at t = {self.time:g} s (sample {self.sample})"
+
+
 @dataclass
 class Trajectory:
     t: FloatArray  # (K,) s
@@ -31,6 +47,7 @@ class Trajectory:
     outputs: dict[str, FloatArray]  # each (K,)
     state_names: list[str]
     control_names: list[str]
+    non_finite: NonFinite | None = None  # set when the run was cut short (see the module docstring)
 
     def columns(self) -> tuple[list[str], FloatArray]:
         """CSV columns: time, the states, the controls, then the derived outputs."""
@@ -81,10 +98,29 @@ def simulate(plant: Plant, x0: npt.ArrayLike, t: FloatArray, U: npt.ArrayLike, m
     ``integrate(x0, t, U, method)`` runs the whole trajectory.
     """
     U = plant.saturate(np.asarray(U, dtype=float))
-    if hasattr(deriv, "integrate"):  # a generated back end steps the whole trajectory itself
-        X = deriv.integrate(np.asarray(x0, dtype=float), t, U, method)
-    else:
-        X = integrate(deriv or plant.deriv, np.asarray(x0, dtype=float), t, control_function(t, U), method)
+    with np.errstate(all="ignore"):  # a diverging run is reported below, not by numpy warnings
+        if hasattr(deriv, "integrate"):  # a generated back end steps the whole trajectory itself
+            X = deriv.integrate(np.asarray(x0, dtype=float), t, U, method)
+        else:
+            X = integrate(_finite_only(deriv or plant.deriv), np.asarray(x0, dtype=float), t,
+                          control_function(t, U), method)
+    bad = ~np.all(np.isfinite(X), axis=1)
+    stop = None
+    if bad.any():
+        k = int(np.argmax(bad))
+        j = int(np.argmax(~np.isfinite(X[k])))
+        stop = NonFinite(float(t[k]), plant.state_names[j], float(X[k, j]), k)
+        t, X, U = t[:k], X[:k], U[:k]
     vals = plant.evaluate(X, U)
     outs = {k: np.broadcast_to(np.asarray(vals[k], dtype=float), t.shape).copy() for k in DERIVED_COLUMNS}
-    return Trajectory(t, X, U, outs, plant.state_names, plant.control_names)
+    return Trajectory(t, X, U, outs, plant.state_names, plant.control_names, stop)
+
+
+def _finite_only(f: Callable[[FloatArray, FloatArray], FloatArray]) -> Callable[[FloatArray, FloatArray], FloatArray]:
+    """``f``, but nan at a non-finite state without evaluating the model there (once a run has
+    diverged, the rest of it is nan; the model is never asked about a nan state)."""
+    def g(x: FloatArray, u: FloatArray) -> FloatArray:
+        if np.all(np.isfinite(x)):
+            return f(x, u)
+        return np.full(np.shape(x), np.nan)
+    return g

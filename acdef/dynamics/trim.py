@@ -56,11 +56,19 @@ class UnknownNameError(TrimError):
 
 
 class HeldNameError(TrimError):
-    """A state with a trim rule (engine power, P_a = P_c) listed as free."""
+    """A state with a trim rule (engine power, P_a = P_c) listed as free or fixed.
 
-    def __init__(self, name: str):
-        super().__init__(f"{name} is held at its trim value (P_a = P_c) and cannot be free")
+    Such a state is not a trim variable: it is set from the others at every evaluation (its
+    derivative is zero only there), so freeing it is meaningless and fixing it to another
+    value would be a point that is not a trim.  ``source`` names where the name was given:
+    ``--free`` / ``--fix`` (the request) or ``trim.free`` / ``trim.fix`` (the model file).
+    """
+
+    def __init__(self, name: str, how: Literal["free", "fixed"] = "free", source: str = "--free"):
+        hint = "; fix or free the control that sets it (e.g. the throttle) instead" if how == "fixed" else ""
+        super().__init__(f"{name} is held at its trim value (P_a = P_c) and cannot be {how}{hint}")
         self.name = name
+        self.source = source
 
 
 class ConflictError(TrimError):
@@ -263,10 +271,13 @@ def pose(plant: Plant, vt: float | None = None, h: float | None = None, gamma_de
     fix_given = dict(fix or {})
     free_names = _free_names(plant, free, fix_given)
     # the file's fixed values, then the request's (which win, under whichever spelling)
+    held = list(plant.built.trim_exprs)
     fixed: dict[Variable, float] = {}
-    for source in (spec.fix, fix_given):
+    for where, source in (("trim.fix in the model", spec.fix), ("--fix", fix_given)):
         for n, val in source.items():
             var = resolve(plant, n)
+            if var.kind == "x" and var.name in held:
+                raise HeldNameError(n, "fixed", where)
             fixed.pop(var, None)
             fixed[var] = val
     for var, val in fixed.items():
@@ -282,12 +293,11 @@ def pose(plant: Plant, vt: float | None = None, h: float | None = None, gamma_de
             gamma = math.radians(val)
         else:
             (x0 if var.kind == "x" else u0)[var.index] = val
-    held = list(plant.built.trim_exprs)
     variables = []
     for n in free_names:
         var = resolve(plant, n)
         if var.kind == "x" and var.name in held:
-            raise HeldNameError(n)
+            raise HeldNameError(n, "free", "--free" if free is not None else "trim.free in the model")
         variables.append(var)
     return TrimProblem(plant, x0, u0, gamma, psidot, variables, held)
 

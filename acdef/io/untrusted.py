@@ -63,9 +63,13 @@ def resolve(path: str | Path, inside: Sequence[str | Path] | None = None) -> Pat
     return real
 
 
-def read_bytes(path: str | Path, inside: Sequence[str | Path] | None = None,
-               max_bytes: int = MAX_FILE_BYTES) -> bytes:
-    """The contents of a regular file of at most ``max_bytes`` (see the module docstring)."""
+def check_file(path: str | Path, inside: Sequence[str | Path] | None = None,
+               max_bytes: int = MAX_FILE_BYTES) -> Path:
+    """The resolved path of a regular file of at most ``max_bytes``, checked without opening it.
+
+    For a caller that must hand the path to a reader it does not own (e.g. the YAML loader):
+    the file may still change before that reader opens it, so :func:`read_bytes` is preferred.
+    """
     real = resolve(path, inside)
     shown = display(os.fspath(path))
     try:
@@ -80,6 +84,14 @@ def read_bytes(path: str | Path, inside: Sequence[str | Path] | None = None,
         raise UnsafeFile(f"{shown}: not a regular file (a device, FIFO or socket is never read)")
     if st.st_size > max_bytes:
         raise UnsafeFile(f"{shown}: {st.st_size:,} bytes is over the limit of {max_bytes:,} bytes")
+    return real
+
+
+def read_bytes(path: str | Path, inside: Sequence[str | Path] | None = None,
+               max_bytes: int = MAX_FILE_BYTES) -> bytes:
+    """The contents of a regular file of at most ``max_bytes`` (see the module docstring)."""
+    real = check_file(path, inside, max_bytes)
+    shown = display(os.fspath(path))
     try:
         fd = os.open(real, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0))
     except OSError as exc:
