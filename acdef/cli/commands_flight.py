@@ -6,8 +6,18 @@ import argparse
 from pathlib import Path
 from typing import Any
 
-from acdef.cli.options import (check_inputs, check_outputs, emit, err, integers, load_plant, run_trim, trim_obj,
-                               trim_text)
+from acdef.cli.options import (
+    check_inputs,
+    check_outputs,
+    emit,
+    err,
+    integers,
+    load_plant,
+    run_trim,
+    trim_obj,
+    trim_request,
+    trim_text,
+)
 from acdef.dynamics import inputs
 from acdef.dynamics.plant import Plant
 from acdef.errors import UsageError
@@ -84,6 +94,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
     if args.plot and fmt not in plot_formats():
         raise UsageError(f"--plot: cannot write '.{fmt}' files (use one of {', '.join(sorted(plot_formats()))})")
     spec = _input_spec(args)
+    trim_request(args)
     pl = load_plant(args)
     res = run_trim(pl, args).require_converged("cannot start from trim: ")
     t, U = inputs.control_history(spec, res.u, pl.control_names, pl.control_symbols, args.dt, args.duration)

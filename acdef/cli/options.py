@@ -143,6 +143,9 @@ def sets(items: list[str] | None) -> dict[str, Any]:
         if "=" not in it:
             raise UsageError(f"--set: expected path=value, got '{it}'")
         k, v = it.split("=", 1)
+        bad = [p for p in k.strip().split(".") if p.isdigit() and not (p.isascii() and len(p) <= 9)]
+        if bad:
+            raise UsageError(f"--set {k}: '{bad[0]}' is not a list index (at most 9 digits 0-9)")
         try:
             why = _check_set_value(v)
             if why is None:
@@ -249,10 +252,16 @@ def run_trim(pl: Plant, args: argparse.Namespace) -> TrimResult:
     A :class:`~acdef.dynamics.trim.TrimError` propagates (``main`` reports it); the result
     may not have converged.
     """
+    free, fix = trim_request(args)
+    return trim(pl, args.vt, args.h, args.gamma, args.turn_rate, free, fix)
+
+
+def trim_request(args: argparse.Namespace) -> tuple[list[str] | None, dict[str, float]]:
+    """``--free`` names (None: the default set) and ``--fix`` values, checked (no model needed)."""
     if args.vt is not None and not args.vt > 0:
         raise UsageError(f"--vt: airspeed must be positive, got {args.vt:g}")
     free = [s.strip() for s in args.free.split(",")] if args.free else None
-    return trim(pl, args.vt, args.h, args.gamma, args.turn_rate, free, pairs(args.fix, "--fix"))
+    return free, pairs(args.fix, "--fix")
 
 
 def trim_obj(pl: Plant, res: TrimResult) -> dict[str, Any]:

@@ -6,6 +6,10 @@
 * Anything else at the path -- a character or block device, a FIFO, or a symlink to one --
   is opened and written in place (``--out /dev/stdout`` writes to standard output; it never
   replaces the device node with a regular file).
+* A name for one of this process's open descriptors (``/dev/stdout``, ``/dev/fd/N``,
+  ``/proc/self/fd/N``) is written to that descriptor, whatever it is open on: with
+  ``--out /dev/stdout > file`` the data land where the shell redirected standard output, at
+  its current offset, and the file is never replaced.
 * Write errors (a full disk, ``/dev/full``) are raised as :class:`OSError` naming the path.
 
 :func:`check_output_path` finds the up-front mistakes (a missing folder, a directory where
@@ -16,7 +20,9 @@ from __future__ import annotations
 
 import errno
 import os
+import re
 import stat
+import sys
 import tempfile
 from collections.abc import Iterable
 from pathlib import Path
@@ -75,11 +81,23 @@ def same_file_twice(paths: Iterable[str | Path]) -> str | None:
     return None
 
 
-def _write_in_place(path: Path, data: bytes) -> None:
-    try:
-        fd = os.open(path, os.O_WRONLY | os.O_NOCTTY)
-    except OSError as exc:
-        raise OSError(exc.errno, exc.strerror, str(path)) from None
+_FD_NAME = re.compile(r"^/(?:proc/(?:self|thread-self|\d+)|dev)/fd/(\d+)$")
+
+
+def _own_descriptor(path: Path) -> int | None:
+    """N when ``path`` (or a symlink it leads through) names this process's descriptor N."""
+    p = os.path.abspath(path)
+    for _ in range(40):  # the kernel's own limit on symlink hops
+        m = _FD_NAME.match(p)
+        if m and (not p.startswith("/proc/") or p.split("/")[2] in ("self", "thread-self", str(os.getpid()))):
+            return int(m.group(1))
+        if not os.path.islink(p):
+            return None
+        p = os.path.abspath(os.path.join(os.path.dirname(p), os.readlink(p)))
+    return None
+
+
+def _write_all(fd: int, data: bytes, path: Path) -> None:
     try:
         view = memoryview(data)
         while view:
@@ -89,8 +107,28 @@ def _write_in_place(path: Path, data: bytes) -> None:
             view = view[n:]
     except OSError as exc:
         raise OSError(exc.errno, exc.strerror, str(path)) from None
+
+
+def _write_in_place(path: Path, data: bytes) -> None:
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_NOCTTY)
+    except OSError as exc:
+        raise OSError(exc.errno, exc.strerror, str(path)) from None
+    try:
+        _write_all(fd, data, path)
     finally:
         os.close(fd)
+
+
+def _write_descriptor(fd: int, data: bytes, path: Path) -> None:
+    """``data`` to this process's open descriptor ``fd`` (Python's buffered output first)."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            if stream is not None and stream.fileno() == fd:
+                stream.flush()
+        except (OSError, ValueError, AttributeError):  # a replaced stream without a descriptor
+            pass
+    _write_all(fd, data, path)
 
 
 def _mode_for(st: os.stat_result | None) -> int:
@@ -124,6 +162,10 @@ def atomic_write(path: str | Path, data: bytes) -> None:
     st = _target_stat(path)
     if st is not None and stat.S_ISDIR(st.st_mode):
         raise IsADirectoryError(errno.EISDIR, "Is a directory", str(path))
+    fd = _own_descriptor(path) if st is not None else None
+    if fd is not None:
+        _write_descriptor(fd, data, path)
+        return
     if st is not None and not stat.S_ISREG(st.st_mode):
         _write_in_place(path, data)
         return
