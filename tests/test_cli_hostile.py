@@ -104,6 +104,19 @@ def test_dev_stdout_writes_to_standard_output_even_when_it_is_a_file(capfd, tmp_
     assert sorted(p.name for p in tmp_path.iterdir()) == []
 
 
+def test_a_descriptor_name_is_written_to_that_descriptor_at_its_offset(tmp_path):
+    from acdef.io.atomic import atomic_write
+
+    target = tmp_path / "redirected.csv"
+    with open(target, "wb") as fh:  # as the shell's "> redirected.csv"
+        fh.write(b"before\n")
+        fh.flush()
+        atomic_write(f"/dev/fd/{fh.fileno()}", b"data\n")
+        fh.write(b"after\n")
+    assert target.read_bytes() == b"before\ndata\nafter\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["redirected.csv"]
+
+
 def test_a_full_disk_is_exit_1_naming_the_path(capsys):
     code, _, err = run(capsys, "sim", "f16", "--out", "/dev/full", "--plot", "", "--duration", "0.5")
     assert code == 1 and "/dev/full" in err and "No space left" in err
