@@ -2,7 +2,7 @@
 
 * Rooms in pipeline order; a module never imports a room downstream of it, not even inside a
   function (a lazy import would only hide the cycle).
-* No import cycle between modules.
+* No import cycle between modules at run time (type-checking-only imports aside).
 * No module in ``acdef/`` over 700 lines.
 """
 
@@ -25,10 +25,23 @@ def _modules() -> dict[str, Path]:
     return out
 
 
+def _runtime_nodes(tree: ast.AST):
+    """Every node, except inside ``if TYPE_CHECKING:`` blocks (imports for type hints only)."""
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        yield node
+        if isinstance(node, ast.If) and isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING":
+            stack.extend(node.orelse)
+            continue
+        stack.extend(ast.iter_child_nodes(node))
+
+
 def _imports(f: Path, modules: set[str]) -> set[str]:
-    """Modules of acdef that ``f`` imports anywhere in its body (``from pkg import sub`` counts as sub)."""
+    """Modules of acdef that ``f`` imports anywhere in its body at run time (``from pkg import sub``
+    counts as sub; imports under ``if TYPE_CHECKING:`` do not count)."""
     deps = set()
-    for node in ast.walk(ast.parse(f.read_text())):
+    for node in _runtime_nodes(ast.parse(f.read_text())):
         if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("acdef"):
             subs = [f"{node.module}.{a.name}" for a in node.names if f"{node.module}.{a.name}" in modules]
             deps.update(subs if len(subs) == len(node.names) else subs + [node.module])
