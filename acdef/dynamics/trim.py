@@ -244,13 +244,23 @@ def _check_finite(vt: float, h: float, gamma_deg: float | None, turn_rate_deg: f
 
 
 def _free_names(plant: Plant, free: list[str] | None, fix_given: dict[str, float]) -> list[str]:
-    """The free names as given, or the default set less whatever ``fix_given`` fixes."""
+    """The free names: the request's ``free`` if given, else the model's default free set less
+    every name fixed by the model's ``trim.fix`` or by the request's ``fix_given``.
+
+    A request that frees a name the model fixes wins (the model's value is then the start).
+    """
     spec = plant.built.aircraft.trim
     fixed = _canonical(plant, fix_given)
     if free is None:
+        file_fixed = _canonical(plant, spec.fix)
+        if spec.free is not None:
+            file_free = _canonical(plant, spec.free, skip_unknown=True)
+            both = sorted(file_free[k] for k in set(file_free) & set(file_fixed))
+            if both:
+                raise ConflictError(f"trim in the model: {', '.join(both)} both in trim.free and trim.fix")
         default = list(spec.free) if spec.free is not None else list(DEFAULT_FREE) + plant.control_names
-        # a name fixed on request leaves the default free set
-        return [n for n in default if resolve(plant, n).name not in fixed]
+        # a name fixed by the model or on request leaves the default free set
+        return [n for n in default if resolve(plant, n).name not in fixed and resolve(plant, n).name not in file_fixed]
     given = _canonical(plant, free, skip_unknown=True)
     both = sorted(given[k] for k in set(given) & set(fixed))
     if both:
