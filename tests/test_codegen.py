@@ -534,7 +534,8 @@ def test_cache_hit_and_concurrent_builds(tmp_path):
     lib = Path(lines[0][0])
     assert lib.parent == tmp_path / "acdef" / "c" and lib.is_file()
     c_dir = tmp_path / "acdef" / "c"
-    assert sorted(p.suffix for p in c_dir.iterdir()) == [".c", ".h", ".so"]  # no temporaries left
+    assert sorted(p.suffix for p in c_dir.iterdir()) == [".c", ".h", ".sha256", ".so"]  # no temporaries left
+    assert all("warning" not in o[1] for o in outs), outs  # the build is deterministic: hashes agree
     # a second build is a cache hit (the library is not rebuilt)
     mtime = lib.stat().st_mtime_ns
     with pytest.MonkeyPatch.context() as mp:
@@ -557,13 +558,13 @@ def test_no_compiler_falls_back_to_numpy_with_one_warning(monkeypatch, capsys, c
         cg_cache.get_backend(pl, "fortran")
 
 
-def test_a_compiler_that_fails_also_falls_back_to_numpy(monkeypatch, capsys, cache_home):
+def test_a_compiler_that_rejects_the_code_is_an_error_not_a_fallback(monkeypatch, capsys, cache_home):
+    """Only "no compiler" falls back to NumPy; a rejected build is a generator bug (#8)."""
     monkeypatch.setenv("CC", "false")  # exists, exits 1
     pl = Plant.load("f16")
-    b = cg_cache.get_backend(pl, "c")
-    assert isinstance(b, cg_cache.NumpyBackend)
-    err = capsys.readouterr().err
-    assert err.count("warning") == 1 and "failed" in err and "NumPy back end" in err
+    with pytest.raises(cg_cache.CompileError, match="rejected the generated .*bug in acdef's C generator"):
+        cg_cache.get_backend(pl, "c")
+    assert "NumPy" not in capsys.readouterr().err
 
 
 def test_cli_codegen_and_sim_backends(tmp_path, cache_home):

@@ -11,7 +11,8 @@ Exported (``P`` = ``acdef_<stem>``): ``P_deriv`` / ``P_deriv_n`` (one / N states
 ``P_eval`` / ``P_eval_n`` (every named output), ``P_integrate`` / ``P_integrate_n`` (whole
 trajectories with a control time history; euler, rk2, rk4, ab3 as :mod:`acdef.dynamics.integrate`,
 controls saturated and interpolated at the stage times as :mod:`acdef.dynamics.simulate`).  Every
-function returns 0, or ``1 + 16 * site + axis`` when a table axis with ``extrapolate: error``
+function returns 0, or ``1 + site * S + axis`` (``S = P_STATUS_STRIDE``, normally
+``limits.MAX_TABLE_AXES``; :func:`acdef.backends.lower.encode_status`) when a table axis with ``extrapolate: error``
 is evaluated outside its breakpoints; ``P_error_sites[site]`` names the table call's YAML place
 (the sites are :attr:`acdef.backends.lower.Lowered.error_sites`).
 """
@@ -24,7 +25,7 @@ import numpy as np
 
 from acdef import __version__
 from acdef.backends.emit import BodyEmitter, float_literal, strip_parens
-from acdef.backends.lower import GENERATOR_VERSION, Axis, Lowered, ModelSpec, TableInfo
+from acdef.backends.lower import GENERATOR_VERSION, Axis, Lowered, ModelSpec, TableInfo, encode_status, status_stride
 from acdef.backends.methods import METHODS, AdamsBashforth, Tableau
 from acdef.backends.text import c_str, comment
 from acdef.ir import REGISTRY
@@ -153,7 +154,7 @@ class _CBody(BodyEmitter):
                 L += [f"{kw} ({cond} != {cond}) {{", f"    {name} = NAN;"]
             else:
                 where = comment(f"{t.name} axis {k + 1}: error")
-                L += [f"{kw} ({cond}) {{", f"    return {1 + 16 * site + k}; /* {where} */"]
+                L += [f"{kw} ({cond}) {{", f"    return {encode_status(low.prog, site, k)}; /* {where} */"]
         L += ["} else {", *("    " + s for s in corners), f"    {name} = {result};", "}"]
 
 
@@ -362,11 +363,12 @@ def generate(spec: ModelSpec) -> tuple[str, str]:
     # -- header
     H = [f"/* {P}.h -- state derivative, outputs and fixed-step integrators.", *banner,
          "", "   States (x), controls (u) and outputs are in the orders of the name arrays below; a status",
-         "   of 0 is success, otherwise 1 + 16 * site + axis for a table axis with extrapolate: error",
+         f"   of 0 is success, otherwise 1 + site * {G}_STATUS_STRIDE + axis for a table axis with extrapolate: error",
          "   evaluated outside its breakpoints (" + P + "_error_sites[site] names the table call). */",
          f"#ifndef {G}_H", f"#define {G}_H", "", "#include <stddef.h>", "",
          f"#define {G}_N_STATES {nx}", f"#define {G}_N_CONTROLS {nu}", f"#define {G}_N_INPUTS {nin}",
-         f"#define {G}_N_OUTPUTS {nout}", f"#define {G}_N_TABLES {len(prog.tables)}", ""]
+         f"#define {G}_N_OUTPUTS {nout}", f"#define {G}_N_TABLES {len(prog.tables)}",
+         f"#define {G}_STATUS_STRIDE {status_stride(prog)} /* status = 1 + site * STRIDE + axis */", ""]
     H += [f"#define {G}_{name.upper()} {k} /* integration method */" for name, k in ids.items()]
     H += ["",
           f"extern const char *const {P}_state_names[{nx}];",

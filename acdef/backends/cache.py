@@ -5,20 +5,34 @@ Generated files live in the user cache directory (``$XDG_CACHE_HOME/acdef`` or
 version and (for C) the compiler command and flags, so a changed model or generator never
 reuses a stale build.  Every file is written to a temporary name and renamed with
 :func:`os.replace`, so two processes building the same model at once both end up with a
-complete file (whichever rename lands last wins; the contents are the same).
+complete file (the build is deterministic, so the contents are the same).
+
+The cache is not trusted blindly (docs/security.md):
+
+* ``acdef``, ``acdef/c`` and ``acdef/numpy`` are created ``0700``; each must be a real directory
+  (not a symlink) owned by the current user and not writable by group or others, otherwise it is
+  refused with one warning and the build goes to a private temporary directory;
+* a shared library ``X.so`` has a sidecar ``X.so.sha256`` with the SHA-256 of its bytes, checked
+  before ``dlopen``; a missing, truncated, empty, planted or garbage entry is rebuilt (one warning);
+* the NumPy module is always executed from the source generated in memory: the cached ``.py``
+  is only for inspection and is never imported;
+* temporary build folders are always removed; a library built outside the cache is unlinked
+  right after ``dlopen`` (Linux keeps the mapping).
 
 The C back end needs a compiler: ``$CC`` if set, else ``cc``, ``gcc`` or ``clang``.  When
-none exists, :func:`get_backend` warns once on stderr and returns the NumPy back end.
+none exists, :func:`get_backend` warns once on stderr and returns the NumPy back end.  A
+compiler that rejects the generated code is a generator bug: :class:`CompileError`, no fallback.
 """
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import hashlib
-import importlib.util
 import os
 import shlex
 import shutil
+import stat
 import subprocess
 import sys
 import tempfile
@@ -30,16 +44,18 @@ from typing import Any
 import numpy as np
 
 from acdef.backends.interp import InterpBackend
-from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, error_sites, site_message, spec_of
+from acdef.backends.lower import GENERATOR_VERSION, ModelSpec, decode_status, error_sites, site_message, spec_of
 from acdef.backends.protocol import Backend, method_id
 from acdef.errors import EvaluationError
 from acdef.io.atomic import atomic_write
+from acdef.io.limits import MAX_FILE_BYTES
 
 #: flags for the shared library; -ffp-contract=off keeps a*b+c from becoming an FMA
 CFLAGS = ("-std=c99", "-O2", "-ffp-contract=off", "-fPIC", "-shared")
 
 _warned_no_cc = False
-_libs: dict[str, ctypes.CDLL] = {}
+_warned: set[str] = set()  # refused cache folders already reported
+_libs: dict[str, tuple[ctypes.CDLL, Path]] = {}  # build key -> (loaded library, where it was built)
 _modules: dict[str, types.ModuleType] = {}
 
 
@@ -47,9 +63,81 @@ class CompileError(RuntimeError):
     """The C compiler rejected the generated source (a generator bug: please report it)."""
 
 
+def _warn(message: str) -> None:
+    print(f"acdef: warning: {message}", file=sys.stderr)
+
+
 def cache_dir() -> Path:
     base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
     return Path(base) / "acdef"
+
+
+def refusal(path: Path) -> str | None:
+    """Why ``path`` is not a safe cache folder (None if it is): it must be a directory, not a
+    symlink, owned by the current user and not writable by group or others."""
+    try:
+        st = os.lstat(path)
+    except OSError as exc:
+        return exc.strerror or str(exc)
+    if not stat.S_ISDIR(st.st_mode):
+        return "it is not a directory" + (" (a symlink)" if stat.S_ISLNK(st.st_mode) else "")
+    if st.st_uid != os.getuid():
+        return f"it is owned by uid {st.st_uid}, not by the current user (uid {os.getuid()})"
+    if st.st_mode & 0o022:
+        return f"it is writable by group or others (mode {stat.S_IMODE(st.st_mode):04o})"
+    return None
+
+
+def cache_subdir(kind: str) -> Path | None:
+    """The private cache folder ``acdef/<kind>`` (created 0700), or None if it cannot be created
+    or is refused (see :func:`refusal`; warned once per folder)."""
+    root = cache_dir()
+    sub = root / kind
+    for d in (root, sub):
+        try:
+            d.mkdir(mode=0o700, parents=True, exist_ok=True)
+        except OSError:
+            if not d.is_dir():
+                return None  # an unwritable place: build privately, nothing to warn about
+        why = refusal(d)
+        if why is not None:
+            if str(d) not in _warned:
+                _warned.add(str(d))
+                _warn(f"not using the cache folder {d}: {why}; building in a private temporary folder")
+            return None
+    return sub
+
+
+def read_entry(path: Path) -> bytes | None:
+    """The bytes of the cache file ``path``, or None if it is missing or not a regular file of
+    the current user's (never follows a symlink, never blocks on a FIFO, at most MAX_FILE_BYTES)."""
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+    except OSError:
+        return None
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode) or st.st_uid != os.getuid() or st.st_size > MAX_FILE_BYTES:
+            return None
+        with os.fdopen(fd, "rb", closefd=False) as f:
+            return f.read(MAX_FILE_BYTES + 1)
+    except OSError:
+        return None
+    finally:
+        os.close(fd)
+
+
+def sha256_file(path: Path) -> Path:
+    """The sidecar that records the SHA-256 (hex) of the cache entry ``path``."""
+    return path.with_name(path.name + ".sha256")
+
+
+def verified(path: Path) -> bool:
+    """Whether ``path`` holds exactly the bytes its sidecar's SHA-256 names."""
+    data, side = read_entry(path), read_entry(sha256_file(path))
+    if data is None or side is None:
+        return False
+    return hashlib.sha256(data).hexdigest() == side.decode("ascii", "replace").strip()
 
 
 def find_compiler() -> list[str] | None:
@@ -74,49 +162,97 @@ def _digest(*parts: str) -> str:
     return h.hexdigest()[:24]
 
 
-def _compile(cc: list[str], header: str, source: str, base: str, outdir: Path, target: Path) -> None:
+def _compile(cc: list[str], header: str, source: str, base: str, outdir: Path, target: Path,
+             sidecar: bool = True) -> None:
+    """Build ``target`` (and, for the cache, its SHA-256 sidecar) from the sources, in a temporary
+    folder inside ``outdir`` that is always removed.  The compiler runs in that folder on relative names, so the library's
+    bytes do not depend on the folder's random name."""
     with tempfile.TemporaryDirectory(prefix=".build-", dir=outdir) as tmp:
         t = Path(tmp)
         (t / f"{base}.h").write_text(header)
         (t / f"{base}.c").write_text(source)
         so = t / f"{base}.so"
-        cmd = cc + list(CFLAGS) + ["-o", str(so), str(t / f"{base}.c"), "-lm"]
-        proc = subprocess.run(cmd, capture_output=True, text=True)
+        cmd = cc + list(CFLAGS) + ["-o", so.name, f"{base}.c", "-lm"]
+        try:
+            proc = subprocess.run(cmd, capture_output=True, text=True, cwd=t)
+        except OSError as exc:
+            raise CompileError(f"{cmd[0]} could not be run: {exc.strerror or exc}") from None
         if proc.returncode != 0 or not so.is_file():
             msg = (proc.stderr or proc.stdout).strip().splitlines()
-            raise CompileError(f"{' '.join(cmd[:1])} failed on the generated {base}.c: "
+            raise CompileError(f"the C compiler {cmd[0]} rejected the generated {base}.c; this is a bug in"
+                               " acdef's C generator, please report it (use --backend numpy meanwhile): "
                                + (" | ".join(msg[:6]) if msg else f"exit status {proc.returncode}"))
+        if sidecar:  # written before the library, so a library is never seen without its hash
+            digest = hashlib.sha256(so.read_bytes()).hexdigest()
+            atomic_write(sha256_file(target), (digest + "\n").encode("ascii"))
         os.replace(so, target)
 
 
-def build_library(spec: ModelSpec, cc: list[str] | None = None) -> tuple[Path, str, str]:
-    """Compile (or find in the cache) the C back end; returns (library path, header, source)."""
+def _generate_c(spec: ModelSpec, cc: list[str]) -> tuple[str, str, str, str]:
+    """(header, source, base name, build key) of the C back end."""
     from acdef.backends.c_gen import generate
 
-    cc = cc or find_compiler()
-    if cc is None:
-        raise CompileError("no C compiler found (set CC, or install cc/gcc/clang)")
     header, source = generate(spec)
-    base = f"acdef_{spec.stem}"
     key = _digest(GENERATOR_VERSION, " ".join(cc), " ".join(CFLAGS), header, source)
-    d = cache_dir() / "c"
+    return header, source, f"acdef_{spec.stem}", key
+
+
+def _cached_library(cc: list[str], header: str, source: str, base: str, key: str) -> Path | None:
+    """The verified cache entry (built now if missing or bad), or None if the cache is unusable."""
+    d = cache_subdir("c")
+    if d is None:
+        return None
     lib = d / f"{base}-{key}.so"
-    if lib.is_file():
-        return lib, header, source
+    if verified(lib):
+        return lib
+    if lib.exists() or lib.is_symlink():
+        _warn(f"cached library {lib} does not match its recorded SHA-256 (damaged or not built by"
+              " acdef); rebuilding it")
     try:
-        d.mkdir(parents=True, exist_ok=True)
         _compile(cc, header, source, base, d, lib)
         for ext, text in ((".h", header), (".c", source)):  # kept beside the library for inspection
             atomic_write(d / f"{base}-{key}{ext}", text.encode("utf-8"))
-    except OSError:  # unwritable cache: build in a private temporary directory instead
-        tmpd = Path(tempfile.mkdtemp(prefix="acdef-"))
+    except OSError:  # a read-only cache
+        return None
+    return lib if verified(lib) else None
+
+
+def load_library(spec: ModelSpec, cc: list[str] | None = None) -> tuple[ctypes.CDLL, Path, str, str]:
+    """The C back end loaded: (library, where it was built, header, source).
+
+    The library comes from the cache if a verified entry exists (else it is built there); when
+    the cache is unusable it is built in a private temporary folder, loaded, and that folder
+    removed (the returned path then no longer exists).
+    """
+    cc = cc or find_compiler()
+    if cc is None:
+        raise CompileError("no C compiler found (set CC, or install cc/gcc/clang)")
+    header, source, base, key = _generate_c(spec, cc)
+    if key in _libs:
+        return (*_libs[key], header, source)
+    lib = _cached_library(cc, header, source, base, key)
+    if lib is not None:
+        _libs[key] = (ctypes.CDLL(str(lib)), lib)
+        return (*_libs[key], header, source)
+    tmpd = Path(tempfile.mkdtemp(prefix="acdef-"))
+    try:
         lib = tmpd / f"{base}-{key}.so"
-        _compile(cc, header, source, base, tmpd, lib)
-    return lib, header, source
+        _compile(cc, header, source, base, tmpd, lib, sidecar=False)
+        _libs[key] = (ctypes.CDLL(str(lib)), lib)
+    finally:
+        shutil.rmtree(tmpd, ignore_errors=True)
+    return (*_libs[key], header, source)
+
+
+def build_library(spec: ModelSpec, cc: list[str] | None = None) -> tuple[Path, str, str]:
+    """Compile (or find verified in the cache) and load the C back end; (library path, header, source)."""
+    _, path, header, source = load_library(spec, cc)
+    return path, header, source
 
 
 def load_numpy_module(spec: ModelSpec) -> types.ModuleType:
-    """Generate (or find in the cache) and import the NumPy module."""
+    """Generate the NumPy module and execute it from memory (the cached ``.py`` beside it is
+    written for inspection only, and never imported)."""
     from acdef.backends.numpy_gen import generate
 
     source = generate(spec)
@@ -124,19 +260,18 @@ def load_numpy_module(spec: ModelSpec) -> types.ModuleType:
     modname = f"acdef_generated_{spec.stem}_{key}"
     if modname in _modules:
         return _modules[modname]
-    path = cache_dir() / "numpy" / f"acdef_{spec.stem}-{key}.py"
-    try:
-        if not path.is_file():
-            path.parent.mkdir(parents=True, exist_ok=True)
-            atomic_write(path, source.encode("utf-8"))
-        ms = importlib.util.spec_from_file_location(modname, path)
-        if ms is None or ms.loader is None:
-            raise OSError(f"cannot import {path}")
-        mod = importlib.util.module_from_spec(ms)
-        ms.loader.exec_module(mod)
-    except OSError:  # unwritable cache: run from memory
-        mod = types.ModuleType(modname)
-        exec(compile(source, f"<acdef generated {spec.stem}>", "exec"), mod.__dict__)
+    d = cache_subdir("numpy")
+    path = d / f"acdef_{spec.stem}-{key}.py" if d is not None else None
+    data = source.encode("utf-8")
+    if path is not None and read_entry(path) != data:
+        if path.exists() or path.is_symlink():
+            _warn(f"cached module {path} does not match the generated source; rewriting it")
+        with contextlib.suppress(OSError):  # a read-only cache: the module runs from memory anyway
+            atomic_write(path, data)
+    mod = types.ModuleType(modname)
+    filename = str(path) if path is not None else f"<acdef generated {spec.stem}>"
+    mod.__file__ = filename
+    exec(compile(source, filename, "exec"), mod.__dict__)
     _modules[modname] = mod
     return mod
 
@@ -145,7 +280,7 @@ def _error_message(spec: ModelSpec, status: int) -> str:
     """The message of a C status: ``file:line:col: table ...`` (see :mod:`acdef.backends.c_gen`)."""
     if status < 0:
         return "unknown integration method"
-    site, axis = divmod(status - 1, 16)
+    site, axis = decode_status(spec.program, status)
     return site_message(spec.program, error_sites(spec.program)[site], axis)
 
 
@@ -202,12 +337,9 @@ class CBackend(Backend):
 
     def __init__(self, model: Any, outputs: list[str] | None = None, cc: list[str] | None = None):
         super().__init__(spec_of(model), outputs)
-        path, self.header, self.source = build_library(self.spec, cc)
-        key = str(path)
-        if key not in _libs:
-            _libs[key] = ctypes.CDLL(key)
-        self.library_path = path
-        lib = self.lib = _libs[key]
+        lib, path, self.header, self.source = load_library(self.spec, cc)
+        self.library_path = path  # the cache entry (or the removed temporary file it was loaded from)
+        self.lib = lib
         P = f"acdef_{self.spec.stem}"
         size = ctypes.c_size_t
 
@@ -322,10 +454,5 @@ def get_backend(model: Any, name: str, outputs: list[str] | None = None) -> Back
                     "no C compiler found (looked for cc, gcc, clang; set CC to choose one)"
                 print(f"acdef: warning: {what}; using the NumPy back end instead", file=sys.stderr)
             return NumpyBackend(model, outputs)
-        try:
-            return CBackend(model, outputs, cc)
-        except CompileError as exc:  # a compiler that exists but does not work
-            first = str(exc).strip().splitlines()[0] if str(exc).strip() else "compilation failed"
-            print(f"acdef: warning: {first}; using the NumPy back end instead", file=sys.stderr)
-            return NumpyBackend(model, outputs)
+        return CBackend(model, outputs, cc)  # a compiler that rejects the code: CompileError, no fallback
     raise ValueError(f"unknown back end '{name}' (choose interp, numpy or c)")

@@ -30,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from acdef.io.limits import MAX_TABLE_AXES
 from acdef.ir import REGISTRY, Kind, Program, TableData, is_const
 
 #: bump when generated code changes for the same model (part of the cache key)
@@ -305,7 +306,7 @@ class Lowered:
     @property
     def error_sites(self) -> list[int]:
         """Table nodes with an ``extrapolate: error`` axis, in node order: a generated status
-        ``1 + 16 * site + axis`` names ``error_sites[site]`` (and so its YAML place)."""
+        ``1 + site * status_stride(prog) + axis`` names ``error_sites[site]`` (and so its YAML place)."""
         return error_sites(self.prog)
 
     def need(self, roots: list[int]) -> list[bool]:
@@ -336,6 +337,24 @@ def error_sites(prog: Program) -> list[int]:
     """See :attr:`Lowered.error_sites`."""
     return [i for i, n in enumerate(prog.nodes)
             if n.kind == Kind.TABLE and "error" in prog.tables[n.table].extrapolate]
+
+
+def status_stride(prog: Program) -> int:
+    """Axes per error site in a C status: ``limits.MAX_TABLE_AXES``, or more if a table has more
+    axes (the front end refuses those, but the encoding stays unambiguous regardless)."""
+    return max([MAX_TABLE_AXES] + [len(t.breakpoints) for t in prog.tables])
+
+
+def encode_status(prog: Program, site: int, axis: int) -> int:
+    """The C status of error site ``site``, table axis ``axis`` (0-based): ``1 + site * stride + axis``."""
+    stride = status_stride(prog)
+    assert 0 <= axis < stride and site >= 0
+    return 1 + site * stride + axis
+
+
+def decode_status(prog: Program, status: int) -> tuple[int, int]:
+    """(site, axis) of a positive C status (the inverse of :func:`encode_status`)."""
+    return divmod(status - 1, status_stride(prog))
 
 
 def range_message(t: TableData, axis: int) -> str:

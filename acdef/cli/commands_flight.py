@@ -107,9 +107,5 @@ def _backend(pl: Plant, name: str) -> Any:
     if name == "interp":
         return None
     from acdef.backends import backend
-    from acdef.backends.cache import CompileError
 
-    try:
-        return backend(pl, name)
-    except CompileError as exc:
-        raise UsageError(f"--backend {name}: {exc}") from None
+    return backend(pl, name)  # a compiler that rejects the generated C: CompileError, exit 1 (main)

@@ -29,6 +29,7 @@ from collections.abc import Callable
 from typing import NoReturn
 
 from acdef import __version__
+from acdef.backends.cache import CompileError
 from acdef.cli.commands_flight import cmd_linearize, cmd_sim, cmd_trim
 from acdef.cli.commands_interop import cmd_codegen, cmd_export_daveml, cmd_import_daveml
 from acdef.cli.commands_model import cmd_eval, cmd_info, cmd_ir, cmd_list, cmd_validate
@@ -178,6 +179,8 @@ def main(argv: list[str] | None = None) -> int:
             print(i, file=sys.stderr)
         return 1
     except EvaluationError as exc:
+        return _fail(str(exc), 1)
+    except CompileError as exc:  # the C compiler rejected generated code: a generator bug
         return _fail(str(exc), 1)
     except OSError as exc:  # an output that cannot be written, a device that went away
         where = f"{exc.filename}: " if exc.filename else ""
