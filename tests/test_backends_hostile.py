@@ -15,11 +15,9 @@ import numpy as np
 import pytest
 
 from acdef.backends import cache as cg_cache
-from acdef.backends.c_gen import generate as generate_c
 from acdef.backends.cache import CBackend, NumpyBackend, find_compiler
 from acdef.backends.interp import InterpBackend
-from acdef.backends.lower import ModelSpec, decode_status
-from acdef.errors import EvaluationError
+from acdef.backends.lower import ModelSpec
 from acdef.ir import Program, TableData
 
 CC = find_compiler()

@@ -165,8 +165,8 @@ def _digest(*parts: str) -> str:
 def _compile(cc: list[str], header: str, source: str, base: str, outdir: Path, target: Path,
              sidecar: bool = True) -> None:
     """Build ``target`` (and, for the cache, its SHA-256 sidecar) from the sources, in a temporary
-    folder inside ``outdir`` that is always removed.  The compiler runs in that folder on relative names, so the library's
-    bytes do not depend on the folder's random name."""
+    folder inside ``outdir`` that is always removed.  The compiler runs in that folder on relative
+    names, so the library's bytes do not depend on the folder's random name."""
     with tempfile.TemporaryDirectory(prefix=".build-", dir=outdir) as tmp:
         t = Path(tmp)
         (t / f"{base}.h").write_text(header)
