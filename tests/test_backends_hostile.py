@@ -3,21 +3,30 @@ tables near the float64 limit, huge powers and literals in expressions."""
 
 from __future__ import annotations
 
+import hashlib
 import os
+import re
 import subprocess
 import sys
 import tempfile
 import textwrap
+import time
 import uuid
 from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import MINI, MINI_ENGINE
 
 from acdef.backends import cache as cg_cache
+from acdef.backends.c_gen import generate as generate_c
 from acdef.backends.cache import CBackend, NumpyBackend, find_compiler
 from acdef.backends.interp import InterpBackend
-from acdef.backends.lower import ModelSpec
+from acdef.backends.lower import ModelSpec, decode_status
+from acdef.compile import build
+from acdef.dynamics.plant import Plant
+from acdef.errors import EvaluationError, ModelError
+from acdef.io.limits import MAX_INT_DIGITS, MAX_INT_POWER
 from acdef.ir import Program, TableData
 
 CC = find_compiler()
@@ -87,7 +96,6 @@ def test_cache_folders_are_private_and_entries_carry_their_hash(mini_yaml, tmp_p
     for d in (xdg / "acdef", xdg / "acdef" / "c"):
         assert (d.stat().st_mode & 0o777) == 0o700
     lib = Path(r.stdout.split()[0])
-    import hashlib
     assert (lib.parent / (lib.name + ".sha256")).read_text().strip() == hashlib.sha256(lib.read_bytes()).hexdigest()
 
 
@@ -130,7 +138,6 @@ def test_a_cache_folder_not_private_to_the_user_is_refused(mini_yaml, tmp_path, 
     marker = tmp_path / "constructor-ran"
     evil = evil_library(tmp_path, marker)
     lib.write_bytes(evil)
-    import hashlib
     (lib.parent / (lib.name + ".sha256")).write_text(hashlib.sha256(evil).hexdigest())
     root = xdg / "acdef"
     if how == "other-user":
@@ -205,3 +212,141 @@ def test_a_rejected_build_is_an_error_naming_a_generator_bug_exit_1(mini_yaml, t
     err = capsys.readouterr().err
     assert "bug in acdef's C generator" in err and "NumPy" not in err.replace("--backend numpy", "")
     assert not (tmp_path / "o.csv").exists()
+
+
+# -- C status codes ------------------------------------------------------------------------------------
+
+def many_axis_specs(n_axes: int) -> ModelSpec:
+    """Two tables with extrapolate: error on every axis; the first has ``n_axes`` axes."""
+    bp = np.array([0.0, 1.0])
+    big = TableData("Big", [bp] * n_axes, np.zeros((2,) * n_axes), ["error"] * n_axes)
+    small = TableData("Small", [np.array([0.0, 1.0])], np.array([0.0, 1.0]), ["error"])
+    return spec_with([big, small], [["x"] * (n_axes - 1) + ["u"], ["x"]], tag=f"axes-{n_axes}")
+
+
+def test_c_status_codes_are_unambiguous_for_many_axes():
+    """``1 + 16 * site + axis`` made site 0 axis 16 of a 17-axis table read as site 1 axis 0."""
+    spec = many_axis_specs(17)
+    _, source = generate_c(spec)
+    seen: dict[int, str] = {}
+    for status, where in re.findall(r"return (\d+); /\* (\w+ axis \d+): error \*/", source):
+        assert seen.setdefault(int(status), where) == where, (status, where, seen[int(status)])
+    assert len(seen) == 18
+    for status, where in seen.items():
+        site, axis = decode_status(spec.program, status)
+        assert where == f"{['Big', 'Small'][site]} axis {axis + 1}"
+
+
+@needs_cc
+def test_a_many_axis_table_outside_its_range_names_the_right_table_in_c():
+    spec = many_axis_specs(10)
+    b = CBackend(spec)
+    with pytest.raises(EvaluationError, match=r"table Big: axis 10 argument outside"):
+        b.deriv([0.5], [2.0])
+    with pytest.raises(EvaluationError, match=r"table Big: axis 1 argument outside"):
+        b.deriv([1.5], [0.5])
+    assert b.header.count("STATUS_STRIDE 10 ") == 1
+
+
+# -- tables near the float64 limit ---------------------------------------------------------------------
+
+HUGE = 1e308
+
+
+def huge_spec() -> ModelSpec:
+    t1 = TableData("H1", [np.array([0.0, 1.0, 2.0])], np.array([HUGE, -HUGE, HUGE]), ["linear"])
+    t2 = TableData("H2", [np.array([0.0, 1.0]), np.array([0.0, 1.0, 2.0])],
+                   np.array([[-HUGE, HUGE, -HUGE], [HUGE, -HUGE, 1.0]]), ["clamp", "linear"])
+    t3 = TableData("H3", [np.array([0.0, 1.0])] * 3, np.where(np.indices((2, 2, 2)).sum(0) % 2, HUGE, -HUGE),
+                   ["linear"] * 3)
+    return spec_with([t1, t2, t3], [["x"], ["u", "x"], ["x", "u", "x"]], tag="huge")
+
+
+#: (x, u) -> (H1, H2, H3): at breakpoints exactly the data, between them the blend (None: not checked,
+#: H3 extrapolated to t = 2 overflows for real)
+HUGE_CASES = [
+    ((0.0, 0.0), (HUGE, -HUGE, -HUGE)),
+    ((1.0, 0.0), (-HUGE, HUGE, -HUGE)),
+    ((2.0, 1.0), (HUGE, 1.0, None)),
+    ((1.0, 1.0), (-HUGE, -HUGE, HUGE)),
+    ((0.5, 0.0), (0.0, 0.0, 0.0)),
+    ((0.25, 1.0), (0.5 * HUGE, 0.5 * HUGE, 0.25 * HUGE)),
+]
+
+
+def test_tables_holding_1e308_interpolate_finitely_in_every_back_end():
+    """Exact at the breakpoints (a + t * (b - a) gave NaN there: 0 * inf), finite between them."""
+    spec = huge_spec()
+    names = ["t0", "t1", "t2"]
+    backends = [InterpBackend(spec, names), NumpyBackend(spec, names)] + ([CBackend(spec, names)] if CC else [])
+    for b in backends:
+        for (x, u), want in HUGE_CASES:
+            at_breakpoints = x in (0.0, 1.0, 2.0) and u in (0.0, 1.0)
+            for got in (b.run([x, u]), [r[1] for r in b.run([np.array([0.0, x]), np.array([0.0, u])])]):
+                for k, w in enumerate(want):
+                    if w is None:
+                        continue
+                    assert np.isfinite(got[k]), (b.kind, x, u, k)
+                    assert got[k] == (w if at_breakpoints else pytest.approx(w, rel=1e-15, abs=0)), \
+                        (b.kind, x, u, k, got[k], w)
+
+
+# -- huge powers and literals ----------------------------------------------------------------------------
+
+def load_issues(tmp_path: Path, text: str) -> list:
+    (tmp_path / "mini-engine.yaml").write_text(MINI_ENGINE)
+    p = tmp_path / "bad.yaml"
+    p.write_text(text)
+    with pytest.raises(ModelError) as e:
+        build.load(p)
+    return e.value.issues
+
+
+def with_polynomial(mono: str) -> str:
+    poly = ("polynomials:\n  P:\n    variables: [a]\n    pieces:\n"  # an explicit key: may be long
+            f'      - terms:\n          "1": 0.5\n          ? "{mono}"\n          : 0.25\n    source: test\n')
+    text = MINI.replace("variables:\n", poly + "variables:\n")
+    return text.replace('"-CZa(alpha_deg)"', '"-CZa(alpha_deg) + P(0.5)"')
+
+
+@pytest.mark.parametrize("power", ["1000000", "1000000000", "9" * 5000, "65"])
+def test_a_huge_polynomial_power_is_a_located_error_before_any_work(tmp_path, power):
+    """``a^1000000`` took 0.85 GB and 11 s; ``a^1000000000`` a MemoryError; 5,000 digits a traceback."""
+    t0 = time.perf_counter()
+    issues = load_issues(tmp_path, with_polynomial(f"a^{power}"))
+    assert time.perf_counter() - t0 < 10
+    hit = [i for i in issues if i.code == "polynomial"]
+    assert len(hit) == 1 and f"up to {MAX_INT_POWER}" in hit[0].message and hit[0].line > 0
+    assert f"a^{power}" in with_polynomial(f"a^{power}").splitlines()[hit[0].line - 1]
+
+
+def test_the_largest_allowed_power_is_the_repeated_product(tmp_path):
+    """Up to the cap, ``a^n`` is the left-to-right product coef * a * a * ... (bit-exact as before)."""
+    (tmp_path / "mini-engine.yaml").write_text(MINI_ENGINE)
+    p = tmp_path / "ok.yaml"
+    p.write_text(with_polynomial(f"a^{MAX_INT_POWER}").replace('thrust_lb: "thrust"', 'polyval: "P(x_in)"')
+                 .replace('"-CZa(alpha_deg) + P(0.5)"', '"-CZa(alpha_deg)"')
+                 .replace("variables:\n  CL", "variables:\n  x_in: \"1.01 + 0*alpha\"\n  CL"))
+    pl = Plant.load(p)
+    acc = 0.25
+    for _ in range(MAX_INT_POWER):
+        acc *= 1.01
+    assert float(pl.evaluate(pl.default_x(), pl.default_u())["polyval"]) == 0.5 + acc
+
+
+@pytest.mark.parametrize("digits", [301, 401, 4300, 5000])
+def test_a_huge_integer_literal_is_a_located_error(tmp_path, digits):
+    text = MINI.replace('"-CZa(alpha_deg)"', f'"-CZa(alpha_deg) + 2*{"9" * digits}"')
+    issues = load_issues(tmp_path, text)
+    # (one issue; a variable a coefficient uses is still reported twice, the #8 finding C2 fixes)
+    assert len({str(i) for i in issues}) == 1 and issues[0].code == "literal", issues
+    assert f"more than {MAX_INT_DIGITS} digits" in issues[0].message
+    assert text.splitlines()[issues[0].line - 1][issues[0].col - 1:].startswith("9" * 20)
+
+
+def test_an_integer_literal_of_the_largest_size_is_fine():
+    from acdef.compile.expr import Resolver, compile_expr
+
+    p = Program([])
+    i = compile_expr("9" * MAX_INT_DIGITS, p, Resolver(lambda n: None, lambda n, a: None, list))
+    assert p.nodes[i].value == float(int("9" * MAX_INT_DIGITS))

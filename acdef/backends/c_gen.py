@@ -429,7 +429,8 @@ def generate(spec: ModelSpec) -> tuple[str, str]:
         info = low.tables[ti]
         S.append("/* " + "\n   ".join(comment(c) for c in info.comment()) + " */")
         S += _array(info.ident, info.flat)
-        S += _array(f"{info.ident}_D", info.last_diffs)
+        if not info.wide:  # a wide table (values near 1e308) is blended without differences
+            S += _array(f"{info.ident}_D", info.last_diffs)
     S += ["", "/* -- helpers ---------------------------------------------------------------------------- */"]
     for h, text in (c_helpers() | _HELPERS).items():
         if h in helpers:

@@ -55,7 +55,7 @@ CFLAGS = ("-std=c99", "-O2", "-ffp-contract=off", "-fPIC", "-shared")
 
 _warned_no_cc = False
 _warned: set[str] = set()  # refused cache folders already reported
-_libs: dict[str, tuple[ctypes.CDLL, Path]] = {}  # build key -> (loaded library, where it was built)
+_libs: dict[str, tuple[ctypes.CDLL, Path]] = {}  # cache folder/build key -> (library, where it was built)
 _modules: dict[str, types.ModuleType] = {}
 
 
@@ -197,11 +197,9 @@ def _generate_c(spec: ModelSpec, cc: list[str]) -> tuple[str, str, str, str]:
     return header, source, f"acdef_{spec.stem}", key
 
 
-def _cached_library(cc: list[str], header: str, source: str, base: str, key: str) -> Path | None:
-    """The verified cache entry (built now if missing or bad), or None if the cache is unusable."""
-    d = cache_subdir("c")
-    if d is None:
-        return None
+def _cached_library(d: Path, cc: list[str], header: str, source: str, base: str, key: str) -> Path | None:
+    """The verified entry in the cache folder ``d`` (built now if missing or bad), or None if the
+    cache cannot be written."""
     lib = d / f"{base}-{key}.so"
     if verified(lib):
         return lib
@@ -228,20 +226,22 @@ def load_library(spec: ModelSpec, cc: list[str] | None = None) -> tuple[ctypes.C
     if cc is None:
         raise CompileError("no C compiler found (set CC, or install cc/gcc/clang)")
     header, source, base, key = _generate_c(spec, cc)
-    if key in _libs:
-        return (*_libs[key], header, source)
-    lib = _cached_library(cc, header, source, base, key)
+    d = cache_subdir("c")
+    loaded = f"{d}/{key}"  # the same library loaded from another cache folder is another entry
+    if loaded in _libs:
+        return (*_libs[loaded], header, source)
+    lib = _cached_library(d, cc, header, source, base, key) if d is not None else None
     if lib is not None:
-        _libs[key] = (ctypes.CDLL(str(lib)), lib)
-        return (*_libs[key], header, source)
+        _libs[loaded] = (ctypes.CDLL(str(lib)), lib)
+        return (*_libs[loaded], header, source)
     tmpd = Path(tempfile.mkdtemp(prefix="acdef-"))
     try:
         lib = tmpd / f"{base}-{key}.so"
         _compile(cc, header, source, base, tmpd, lib, sidecar=False)
-        _libs[key] = (ctypes.CDLL(str(lib)), lib)
+        _libs[loaded] = (ctypes.CDLL(str(lib)), lib)
     finally:
         shutil.rmtree(tmpd, ignore_errors=True)
-    return (*_libs[key], header, source)
+    return (*_libs[loaded], header, source)
 
 
 def build_library(spec: ModelSpec, cc: list[str] | None = None) -> tuple[Path, str, str]:

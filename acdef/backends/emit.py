@@ -214,10 +214,14 @@ class BodyEmitter:
         V, D = info.ident, f"{info.ident}_D"
         corners: list[str] = []
         counter = [0]
+        wide = info.wide  # values near 1e308: (1 - t) * a + t * b, which cannot overflow
 
         def blend(level: int, off: int) -> str:
             if level == d - 1:
                 ix = kv if off == 0 else self.offset(kv, off)
+                if wide:
+                    return (f"(1.0 - {fr[level]}) * {self.ELEMENT.format(V, ix)}"
+                            f" + {fr[level]} * {self.ELEMENT.format(V, self.offset(kv, off + 1))}")
                 return f"{self.ELEMENT.format(V, ix)} + {fr[level]} * {self.ELEMENT.format(D, ix)}"
             names = []
             for o in (off, off + strides[level]):  # both corners once, as table_array's lo / hi
@@ -227,6 +231,8 @@ class BodyEmitter:
                 corners.append(self.assign(c, e))
                 names.append(c)
             lo, hi = names
+            if wide:
+                return f"(1.0 - {fr[level]}) * {lo} + {fr[level]} * {hi}"
             return f"{lo} + {fr[level]} * ({hi} - {lo})"
 
         self.finish_table(i, info, blend(0, 0), corners)

@@ -29,7 +29,7 @@ import numpy as np
 from acdef.backends.lower import ModelSpec, range_message, spec_of
 from acdef.backends.protocol import Backend
 from acdef.errors import EvaluationError
-from acdef.ir import REGISTRY, Kind, Program, TableData
+from acdef.ir import REGISTRY, Kind, Program, TableData, wide_values
 from acdef.ir.ops import scalar_op
 
 # -- tables ---------------------------------------------------------------------------
@@ -46,11 +46,12 @@ class PreparedTable:
     data: TableData
     bpl: list[list[float]]
     flat: list[float]
+    wide: bool  # acdef.ir.wide_values: values near 1e308, blended as (1 - t) * a + t * b
 
 
 def prepare_table(t: TableData) -> PreparedTable:
     """Flat Python lists of ``t`` for :func:`table_scalar`."""
-    return PreparedTable(t, [bp.tolist() for bp in t.breakpoints], t.values.ravel().tolist())
+    return PreparedTable(t, [bp.tolist() for bp in t.breakpoints], t.values.ravel().tolist(), wide_values(t.values))
 
 
 def table_scalar(pt: PreparedTable, xs: list[float]) -> float:
@@ -76,6 +77,11 @@ def table_scalar(pt: PreparedTable, xs: list[float]) -> float:
     v = t.values
     d = len(xs)
     flat = pt.flat
+    if pt.wide:  # values near 1e308: the form that cannot overflow (see acdef.ir.wide_values)
+        sub = v[tuple(slice(i, i + 2) for i in idx)]
+        for f in reversed(frac):
+            sub = (1.0 - f) * sub[..., 0] + f * sub[..., 1]
+        return float(sub)
     if d == 1:
         i, f = idx[0], frac[0]
         return float(flat[i] + f * (flat[i + 1] - flat[i]))
@@ -100,7 +106,10 @@ def table_scalar(pt: PreparedTable, xs: list[float]) -> float:
 def table_array(t: TableData | PreparedTable, xs: list[Any]) -> Any:
     """Look-up at arrays of points (broadcast), see the module docstring."""
     if isinstance(t, PreparedTable):
+        wide = t.wide
         t = t.data
+    else:
+        wide = wide_values(t.values)
     arrs = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in xs])
     idx = []
     frac = []
@@ -119,10 +128,11 @@ def table_array(t: TableData | PreparedTable, xs: list[Any]) -> Any:
         frac.append(f)
     v = t.values
     d = len(arrs)
+    # wide (values near 1e308): the form that cannot overflow, see acdef.ir.wide_values
     if d == 1:
         i, f = idx[0], frac[0]
         a = v[i]
-        return a + f * (v[i + 1] - a)
+        return (1.0 - f) * a + f * v[i + 1] if wide else a + f * (v[i + 1] - a)
 
     # fold corners axis by axis, innermost last (same association order as scalar code)
     def value(offsets: tuple[int, ...]) -> Any:
@@ -132,10 +142,12 @@ def table_array(t: TableData | PreparedTable, xs: list[Any]) -> Any:
         k = len(prefix)
         if k == d - 1:
             a = value((*prefix, 0))
+            if wide:
+                return (1.0 - frac[k]) * a + frac[k] * value((*prefix, 1))
             return a + frac[k] * (value((*prefix, 1)) - a)
         lo = blend((*prefix, 0))
         hi = blend((*prefix, 1))
-        return lo + frac[k] * (hi - lo)
+        return (1.0 - frac[k]) * lo + frac[k] * hi if wide else lo + frac[k] * (hi - lo)
 
     return blend(())
 

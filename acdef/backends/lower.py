@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 
 from acdef.io.limits import MAX_TABLE_AXES
-from acdef.ir import REGISTRY, Kind, Program, TableData, is_const
+from acdef.ir import REGISTRY, Kind, Program, TableData, is_const, wide_values
 
 #: bump when generated code changes for the same model (part of the cache key)
 GENERATOR_VERSION = "2"
@@ -195,6 +195,11 @@ class TableInfo:
     @property
     def flat(self) -> np.ndarray:
         return np.ascontiguousarray(self.data.values, dtype=float).ravel()
+
+    @property
+    def wide(self) -> bool:
+        """Values near 1e308, blended as ``(1 - t) * a + t * b`` (:func:`acdef.ir.wide_values`)."""
+        return wide_values(self.data.values)
 
     @property
     def last_diffs(self) -> np.ndarray:

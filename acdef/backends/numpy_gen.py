@@ -226,7 +226,8 @@ def generate(spec: ModelSpec) -> str:
         info = low.tables[ti]
         L += ["# " + comment(c) for c in info.comment()]
         L += _array(f"_{info.ident}", info.flat)
-        L.append(f"_{info.ident}_D = _last_diff(_{info.ident}, {info.shape!r})")
+        if not info.wide:  # a wide table (values near 1e308) is blended without differences
+            L.append(f"_{info.ident}_D = _last_diff(_{info.ident}, {info.shape!r})")
     L += ["", ""]
     body = _Body(low, xdot_roots)
     ret = ["    return (" + ", ".join(body.f(r) for r in xdot_roots) + ",)"]

@@ -11,6 +11,7 @@ from acdef.compile.record import monomial_factors
 from acdef.errors import Issue, Loc
 from acdef.format.model import RIGID_BODY_STATES, Aircraft, Engine
 from acdef.format.yamlio import Located
+from acdef.io.limits import MAX_INT_POWER
 
 #: what the equations of motion support (docs/format.md: "0, 1 or 2 engine includes")
 MAX_ENGINES = 2
@@ -128,7 +129,8 @@ def check_polynomials(spec: Aircraft | Engine, doc: Located, issues: list[Issue]
                 facs = monomial_factors(mono)
                 if facs is None or any(v not in pl.variables for v, _ in facs):
                     issues.append(doc.issue(f"polynomial {name}: bad monomial '{mono}' (products of"
-                                            f" {', '.join(pl.variables)} with integer powers, e.g. 'a*b^2',"
+                                            f" {', '.join(pl.variables)} with integer powers up to"
+                                            f" {MAX_INT_POWER}, e.g. 'a*b^2',"
                                             " or '1')", loc + ("pieces", k, "terms", mono), "polynomial"))
 
 

@@ -14,9 +14,11 @@ floor ceil``, ``deg(x)`` (rad -> deg), ``rad(x)`` (deg -> rad).
 from __future__ import annotations
 
 import ast
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from acdef.io.limits import MAX_INT_DIGITS
 from acdef.ir import DEG, Program, SourceLoc
 from acdef.ir.ops import BUILTIN_FUNCS, OP_FUNCS
 
@@ -60,10 +62,17 @@ def parse(text: str) -> ast.expr:
     try:
         tree = ast.parse(text.strip(), mode="eval")
     except SyntaxError as exc:
+        if "integer string conversion" in str(exc.msg):  # Python's own 4300-digit limit
+            m = re.search(rf"\d{{{MAX_INT_DIGITS + 1},}}", text.strip())
+            raise ExprError(_too_many_digits(), m.start() if m else 0, "literal") from None
         raise ExprError(f"syntax error in expression: {exc.msg}", (exc.offset or 1) - 1, "syntax") from None
     except (RecursionError, MemoryError):
         raise ExprError("expression is nested too deeply (split it into variables)", 0, "too_deep") from None
     return tree.body
+
+
+def _too_many_digits() -> str:
+    return f"integer literal has more than {MAX_INT_DIGITS} digits (limit MAX_INT_DIGITS; write it as e.g. 1e300)"
 
 
 def _hint(name: str, known: list[str]) -> str:
@@ -108,6 +117,8 @@ class _Emitter:
         if isinstance(n, ast.Constant):
             if isinstance(n.value, bool) or not isinstance(n.value, (int, float)):
                 raise ExprError(f"only numbers are allowed as literals, not {n.value!r}", n.col_offset, "literal")
+            if isinstance(n.value, int) and abs(n.value) >= 10 ** MAX_INT_DIGITS:  # float() would overflow
+                raise ExprError(_too_many_digits(), n.col_offset, "literal")
             return p.const(float(n.value))
         if isinstance(n, ast.Name):
             i = self.r.name(n.id)

@@ -14,13 +14,15 @@ from typing import Literal, Protocol, runtime_checkable
 from acdef.errors import Loc
 from acdef.format.model import Aircraft, Control, Engine, EngineRef, Polynomial, Table
 from acdef.format.yamlio import Located
+from acdef.io.limits import MAX_INT_POWER
 from acdef.ir import Program
 
 _MONO = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\^\s*(\d+))?\s*$")
 
 
 def monomial_factors(mono: str) -> list[tuple[str, int]] | None:
-    """``'a*b^2'`` -> ``[('a', 1), ('b', 2)]``; ``'1'`` -> ``[]``; ``None`` if malformed."""
+    """``'a*b^2'`` -> ``[('a', 1), ('b', 2)]``; ``'1'`` -> ``[]``; ``None`` if malformed or a power
+    exceeds ``limits.MAX_INT_POWER`` (a power becomes that many products, checked before expanding)."""
     if mono.strip() == "1":
         return []
     out = []
@@ -28,7 +30,10 @@ def monomial_factors(mono: str) -> list[tuple[str, int]] | None:
         m = _MONO.match(fac)
         if not m:
             return None
-        out.append((m.group(1), int(m.group(2) or 1)))
+        e = (m.group(2) or "1").lstrip("0") or "0"
+        if len(e) > len(str(MAX_INT_POWER)) or int(e) > MAX_INT_POWER:
+            return None
+        out.append((m.group(1), int(e)))
     return out
 
 

@@ -16,7 +16,8 @@ MAX_NESTING = 200
 MAX_TABLE_CELLS = 10_000_000
 #: most axes of one table
 MAX_TABLE_AXES = 8
-#: largest integer exponent in ``a ** n`` / ``a ^ n`` (lowered by repeated squaring)
+#: largest power in a polynomial monomial (``a^n`` becomes n - 1 products, so the cap bounds the
+#: IR; ``a ** n`` in an expression is one ``pow`` node and needs no cap)
 MAX_INT_POWER = 64
 #: most digits of an integer literal in an expression, a YAML value or --set
 MAX_INT_DIGITS = 300

@@ -76,6 +76,20 @@ class TableData:
     description: str = ""
 
 
+def wide_values(values: np.ndarray) -> bool:
+    """Whether a table's values are finite but spread beyond float64 (magnitudes near 1e308).
+
+    Such a table is blended as ``(1 - t) * a + t * b``, which cannot overflow for finite data
+    and gives exactly ``a`` and ``b`` at the breakpoints; every other table keeps
+    ``a + t * (b - a)`` (so ordinary results do not change by a bit).  All back ends agree.
+    """
+    v = np.asarray(values, dtype=float)
+    if v.size == 0 or not np.all(np.isfinite(v)):
+        return False
+    with np.errstate(over="ignore"):
+        return not bool(np.isfinite(v.max() - v.min()))
+
+
 @dataclass
 class Program:
     """A model in IR form.  ``outputs`` maps names to node indices."""
