@@ -61,7 +61,8 @@ def backend(model: Any, name: str, outputs: list[str] | None = None) -> Backend:
     the state derivatives), ``deriv(x, u)`` (also its ``__call__``, so it can be passed as
     ``simulate(..., deriv=...)``), ``outputs``/``eval`` and ``integrate(x0, t, U, method)`` (whole
     trajectory; in C for "c").
-    "c" falls back to "numpy", with one warning on stderr, when no C compiler is found.
+    "c" falls back to "numpy", with one warning on stderr, only when no C compiler is found; a
+    compiler that rejects the generated code raises :class:`acdef.backends.cache.CompileError`.
     """
     from acdef.backends.cache import get_backend
 
