@@ -29,6 +29,7 @@ from collections.abc import Callable
 from typing import NoReturn
 
 from acdef import __version__
+from acdef.backends.cache import CompileError
 from acdef.cli.commands_flight import cmd_linearize, cmd_sim, cmd_trim
 from acdef.cli.commands_interop import cmd_codegen, cmd_export_daveml, cmd_import_daveml
 from acdef.cli.commands_model import cmd_eval, cmd_info, cmd_ir, cmd_list, cmd_validate
@@ -180,6 +181,8 @@ def main(argv: list[str] | None = None) -> int:
             err(i)
         return 1
     except (EvaluationError, UnsafeFile) as exc:  # UnsafeFile: an aircraft path that is no readable file
+        return _fail(str(exc), 1)
+    except CompileError as exc:  # the C compiler rejected generated code: a generator bug
         return _fail(str(exc), 1)
     except BrokenPipeError:  # before OSError, of which it is one
         return 0
