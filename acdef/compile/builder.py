@@ -71,6 +71,7 @@ class Builder:
     def run(self) -> Built:
         ac, p = self.ac, self.prog
         check_aircraft(ac, self.doc, self.issues)
+        eom.check_rate_names(ac, self.doc, self.issues)
         # inputs and derived quantities (atmosphere, nondimensional rates, mass data)
         for st in self.states:
             self.builtins.bind(st.name, p.input(st.name), Ref("state", st.name))
@@ -137,6 +138,12 @@ class Builder:
                 p.outputs.setdefault(n, node)
         for n, i in trim_exprs.items():
             p.outputs[f"trim.{n}"] = i
+        rates = eom.rate_stand_ins(p, self.builtins.nodes)
+        if rates or eom.format_1_1(ac):  # format 1.1: alpha_dot, beta_dot solved with the EOM
+            new = eom.solve_rates(p, rates, self.doc, self.issues)
+            trim_exprs = {n: new.get(i, i) for n, i in trim_exprs.items()}
+            if self.issues:
+                raise ModelError(self.issues)
         return Built(self.path, ac, self.doc, self.states, self.controls, p, trim_exprs, scope.finish(),
                      self.overrides, self.engine_files, engines, dict(self.builtins.nodes), done_outputs,
                      done_derivs, done_trims)

@@ -4,6 +4,8 @@ Equations (1)-(11) with flat, non-rotating Earth, uniform gravity, thrust along 
 through the c.g., the gyroscopic h_eng term, and the atmosphere of equation (12).
 States (13): ``vt alpha beta phi theta psi p q r xe ye h`` (ft/s, rad, rad/s, ft), then
 engine power levels (percent) and declared states.  h is altitude, positive up.
+Format 1.1 adds the built-ins ``alpha_dot`` and ``beta_dot`` (rad/s): equation (5) is then
+implicit in them and :func:`solve_rates` solves it exactly in the IR.
 """
 
 from __future__ import annotations
@@ -12,10 +14,13 @@ import math
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
-from acdef.ir import DEG, Program
+from acdef.errors import Issue
+from acdef.ir import DEG, Kind, Node, Program
+from acdef.ir.rewrite import depends, non_affine, substitute, substituted
 
 if TYPE_CHECKING:
-    from acdef.format.model import Aircraft
+    from acdef.format.model import Aircraft, Engine
+    from acdef.format.yamlio import Located
 
 #: standard gravity, ft/s^2 (9.80665 m/s^2); F16_inertia.dml gives 20500 lb <-> 637.1595 slug
 G0 = 32.174
@@ -43,6 +48,12 @@ DERIVED = {
     "Ixz": "slug ft^2", "xcg": "c.g., fraction of cbar", "xcg_ref": "reference c.g., fraction of cbar",
     "h_eng": "engine angular momentum, slug ft^2/s",
     "thrust": "total thrust, lb",
+}
+
+#: built-in names of format 1.1 (a version-1 file may use these names for its own things)
+RATE_NAMES = {
+    "alpha_dot": "d(alpha)/dt, rad/s, solved with the equations of motion",
+    "beta_dot": "d(beta)/dt, rad/s, solved with the equations of motion",
 }
 
 BUILTIN_NAMES = ("vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "xe", "ye", "h") + tuple(DERIVED)
@@ -192,3 +203,97 @@ def equations_of_motion(p: Program, e: dict[str, int], c: dict[str, int], thrust
             "gamma": op("asin", op("max", K(-1.0), op("min", K(1.0), div(hdot, vt)))),
             "udot": udot, "vdot": vdot, "wdot": wdot}
     return [vtdot, alphadot, betadot, phidot, thetadot, psidot, pdot, qdot, rdot, xedot, yedot, hdot], outs
+
+
+def format_1_1(spec: Aircraft | Engine) -> bool:
+    """Whether a file is written in format 1.1 (its new keywords and built-ins are available)."""
+    return spec.format_version != 1
+
+
+def needs_1_1(name: str) -> str:
+    """The message for a 1.1 built-in used in a version-1 file."""
+    return f"'{name}' is a built-in of format 1.1: it needs format_version: 1.1"
+
+
+def rate_stand_in(p: Program, name: str) -> int:
+    """A stand-in for ``alpha_dot`` or ``beta_dot`` (rad/s) until :func:`solve_rates` replaces it:
+    an input node whose name is not a Program input (so nothing may use it once solved)."""
+    return p.add(Node(Kind.INPUT, name=name))
+
+
+def rate_stand_ins(p: Program, builtins: dict[str, int]) -> dict[str, int]:
+    """The stand-ins the expressions created (a check case's input of that name is not one)."""
+    return {n: i for n in RATE_NAMES if (i := builtins.get(n)) is not None
+            and p.nodes[i].kind == Kind.INPUT and p.nodes[i].name not in p.inputs}
+
+
+def check_rate_names(ac: Aircraft, doc: Located, issues: list[Issue]) -> None:
+    """In a 1.1 file ``alpha_dot`` and ``beta_dot`` are built-ins: nothing of the file may take those names."""
+    if not format_1_1(ac):
+        return
+    names: list[tuple[str, tuple[str | int, ...]]] = [(s.name, ("states", k, "name")) for k, s in enumerate(ac.states)]
+    names += [(c.name, ("controls", k, "name")) for k, c in enumerate(ac.controls)]
+    names += [(n, ("constants", k, "values", n)) for k, blk in enumerate(ac.constants) for n in blk.values]
+    for sect in ("tables", "polynomials", "variables", "coefficients", "outputs"):
+        names += [(n, (sect, n)) for n in getattr(ac, sect)]
+    for n, loc in names:
+        if n in RATE_NAMES:
+            issues.append(doc.issue(f"'{n}' shadows a built-in name of format 1.1", loc, "duplicate_name"))
+
+
+def solve_rates(p: Program, rates: dict[str, int], doc: Located, issues: list[Issue]) -> dict[int, int]:
+    """Close the loop of equation (5) when coefficients use ``alpha_dot`` / ``beta_dot``.
+
+    ``rates`` maps each name to its stand-in.  With F(a, b) the (alpha-dot, beta-dot) that
+    equation (5) gives from the coefficients evaluated at alpha_dot = a, beta_dot = b, F is affine
+    (the forces are affine in the coefficients, which must be affine in a and b), so
+    ``x = F(x)`` is ``(I - J) x = F(0, 0)`` with the columns of J = F(e_k) - F(0, 0): a 1x1 or
+    2x2 linear solve, emitted into the IR (Stevens & Lewis rearrange their CZ_alpha-dot term so).
+    The stand-ins are then replaced by the solution in every output (and ``xdot.alpha``,
+    ``xdot.beta``, ``alpha_dot``, ``beta_dot`` are the solution).  Returns the map of every node
+    that changed (old -> new).  A non-affine use is reported, located where it is written.
+    """
+    f = [p.outputs["xdot.alpha"], p.outputs["xdot.beta"]]
+    names = list(RATE_NAMES)
+    dep = depends(p, rates.values(), f)
+    dims = [k for k, n in enumerate(names) if n in rates and dep[rates[n]]]  # what F depends on
+    srcs = [rates[names[k]] for k in dims]
+    bad = non_affine(p, srcs, f)
+    if bad is not None:
+        loc = p.nodes[bad].loc
+        what = p.nodes[bad].op or "a table look-up"
+        msg = (f"{' and '.join(names[k] for k in dims)} must enter the force coefficients and thrust affinely"
+               f" (e.g. CZ_adot*alpha_dot*cq2v) so that the equations of motion can be solved exactly;"
+               f" here it passes through '{what}'")
+        issues.append(Issue(msg, loc.file, loc.line, loc.col, (), "non_affine") if loc is not None
+                      else doc.issue(msg, ("coefficients",), "non_affine"))
+        return {}
+    x = list(f)
+    if dims:
+        zero, one = p.const(0.0), p.const(1.0)
+        base = {s: zero for s in srcs}
+        f0 = substituted(p, base, f)
+        cols = [substituted(p, {**base, s: one}, f) for s in srcs]
+        m = [[p.op("sub", p.const(float(r == c)), p.op("sub", cols[c][dims[r]], f0[dims[r]]))
+              for c in range(len(dims))] for r in range(len(dims))]
+        for k, v in zip(dims, _solve(p, m, [f0[k] for k in dims])):
+            x[k] = v
+        # a rate F does not depend on follows from the solved one(s)
+        solved = {s: x[k] for k, s in zip(dims, srcs)}
+        x = [x[k] if k in dims else substituted(p, solved, [f[k]])[0] for k in range(2)]
+    new = substitute(p, {rates[n]: x[k] for k, n in enumerate(names) if n in rates}, list(p.outputs.values()))
+    for name, i in p.outputs.items():
+        p.outputs[name] = new.get(i, i)
+    for name, i in (("xdot.alpha", x[0]), ("xdot.beta", x[1]), ("alpha_dot", x[0]), ("beta_dot", x[1])):
+        p.outputs[name] = i
+    return new
+
+
+def _solve(p: Program, m: list[list[int]], rhs: list[int]) -> list[int]:
+    """``m x = rhs`` for a 1x1 or 2x2 ``m`` (Cramer's rule), as IR nodes."""
+    op = p.op
+    if len(rhs) == 1:
+        return [op("div", rhs[0], m[0][0])]
+    det = op("sub", op("mul", m[0][0], m[1][1]), op("mul", m[0][1], m[1][0]))
+    return [op("div", op("sub", op("mul", m[1][1], rhs[0]), op("mul", m[0][1], rhs[1])), det),
+            op("div", op("sub", op("mul", m[0][0], rhs[1]), op("mul", m[1][0], rhs[0])), det)]

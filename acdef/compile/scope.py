@@ -103,6 +103,11 @@ class Scope:
         if n in self.coeffs:
             ref = Ref("body_coefficient" if n in self.body_coeffs else "coefficient", self.prefix + n)
             return self.variable(n), ref
+        if n in eom.RATE_NAMES:  # format 1.1 built-ins, created when first used
+            if not eom.format_1_1(self.spec):
+                raise ExprError(eom.needs_1_1(n), 0, "needs_1_1")
+            if n not in self.builtins.nodes:
+                self.builtins.bind(n, eom.rate_stand_in(self.prog, n))
         return self.builtins.get(n), self.builtins.refs.get(n)
 
     def variable(self, n: str) -> int:
@@ -201,6 +206,8 @@ class Scope:
                 return None
             if raise_ and exc.code in ("cycle",):
                 raise
+            if exc.code == "needs_1_1":  # raised by a name look-up, which knows no column
+                exc.col = _name_offset(text.strip(), str(exc).split("'")[1])
             line, col = self.doc.value_where(loc, lead + exc.col)
             where = f" in '{text.strip()}'" if len(text) < 120 else ""
             self.issues.append(Issue(f"{exc}{where}", self.doc.file, line, col, loc, exc.code))
@@ -223,3 +230,11 @@ class Scope:
                     d = names[n]
                     table[n] = Expression(d.expr if isinstance(d, VariableDef) else d, self.loc_of(n), node)
         return rec
+
+
+def _name_offset(text: str, name: str) -> int:
+    """Where ``name`` first appears as a whole name in ``text`` (0 if nowhere)."""
+    import re
+
+    m = re.search(rf"(?<![A-Za-z0-9_.]){re.escape(name)}(?![A-Za-z0-9_])", text)
+    return m.start() if m else 0

@@ -1,4 +1,4 @@
-"""The acdef aircraft format, version 1, as pydantic models.
+"""The acdef aircraft format, versions 1 and 1.1, as pydantic models.
 
 These models *are* the format: the JSON Schema in ``schema/`` is generated from them
 (:func:`json_schema`), and a test fails when the committed schema drifts.
@@ -10,7 +10,7 @@ surface deflections in deg.  Every table, polynomial and constant block names th
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
@@ -21,6 +21,12 @@ SourceId = Annotated[str, Field(min_length=1, description="The id of a meta.refe
 
 RIGID_BODY_STATES = ("vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "xe", "ye", "h")
 RIGID_BODY_UNITS = ("ft/s", "rad", "rad", "rad", "rad", "rad", "rad/s", "rad/s", "rad/s", "ft", "ft", "ft")
+
+
+if TYPE_CHECKING:  # a float Literal is valid at run time but not in the type system
+    FormatVersion = float
+else:
+    FormatVersion = Literal[1, 1.1]
 
 
 class Strict(BaseModel):
@@ -208,7 +214,7 @@ class TrimSpec(Strict):
 class Aircraft(Strict):
     """One aircraft file."""
 
-    format_version: Literal[1]
+    format_version: FormatVersion = Field(description="1, or 1.1 for the keywords and built-ins new in 1.1.")
     kind: Literal["aircraft"] = "aircraft"
     meta: Meta
     geometry: Geometry
@@ -234,7 +240,7 @@ class Engine(Strict):
     state [percent], ``command`` the commanded power level; builtins (h, mach, ...) are visible.
     """
 
-    format_version: Literal[1]
+    format_version: FormatVersion = Field(description="1, or 1.1 for the keywords and built-ins new in 1.1.")
     kind: Literal["engine"]
     meta: Meta
     constants: list[ConstantBlock] = []

@@ -201,6 +201,10 @@ class Exporter:
             return self.add(VDef(name, aiaa, units, f"{eom.DERIVED.get(name, name)}; supplied by the simulation"
                                  " (acdef computes it from the state and its eq. (12) atmosphere)",
                                  {"role": "builtin", "name": name}, is_input=True, std=name in ATMOSPHERE))
+        if name in eom.RATE_NAMES:  # format 1.1: an input the simulation solves with its equations of motion
+            self.ids.add(name)
+            return self.add(VDef(name, name, "rad_s", f"{eom.RATE_NAMES[name]} (supplied by the simulation)",
+                                 {"role": "builtin", "name": name}, is_input=True))
         if name in GEOMETRY:
             aiaa, units = GEOMETRY[name]
             self.ids.add(name)
