@@ -237,6 +237,8 @@ def test_trim_and_short_period_damping_against_the_classical_approximation(tmp_p
     assert r0.converged and r1.converged
     np.testing.assert_allclose(r1.x, r0.x, rtol=1e-9, atol=1e-9)
     np.testing.assert_allclose(r1.u, r0.u, rtol=1e-9, atol=1e-9)
+    at_trim = ad.evaluate(r1.x, r1.u)
+    assert abs(at_trim["alpha_dot"]) < 1e-9 and abs(at_trim["beta_dot"]) < 1e-9
     l0, l1 = partitions(base, linearize(base, r0)), partitions(ad, linearize(ad, r1))
     lon0, lon1 = l0["lon"], l1["lon"]
     ia, iq = lon0.states.index("alpha"), lon0.states.index("q")
@@ -296,3 +298,25 @@ def test_rewrite_substitutes_rebuilding_only_dependents():
     assert same == sx
     (folded,) = substituted(p, {x: p.const(0.0)}, [p.op("mul", p.const(2.0), sx)])
     assert p.nodes[folded].kind == "const" and p.nodes[folded].value == 0.0
+
+
+@pytest.mark.parametrize("version, ok", [("1", True), ("1.1", True), ("1.2", False), ("2", False)])
+def test_format_version_gate_in_the_models_and_the_json_schema(tmp_path, version, ok):
+    """format_version is 1 or 1.1, in the pydantic models and in the published JSON Schema alike."""
+    import json
+
+    import jsonschema
+    import yaml
+
+    from acdef.data import SCHEMA_DIR
+
+    text = MINI.replace("format_version: 1\n", f"format_version: {version}\n")
+    schema = json.loads((SCHEMA_DIR / "aircraft-v1.schema.json").read_text())
+    valid = jsonschema.Draft202012Validator(schema).is_valid(yaml.safe_load(text))
+    try:
+        build.load(write(tmp_path, text))
+        built = True
+    except ModelError as exc:
+        built = False
+        assert any("format_version" in ".".join(map(str, i.loc)) for i in exc.issues)
+    assert valid == built == ok
