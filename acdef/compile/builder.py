@@ -7,12 +7,14 @@ declared states), the controls, then any overridden built-ins (check cases).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from pydantic import ValidationError
 
 from acdef.compile import eom
+from acdef.compile.catalog import model_roots
 from acdef.compile.checks import check_aircraft, check_polynomials, check_sources
 from acdef.compile.record import Built, EngineRecord, Expression, Ref, StateInfo
 from acdef.compile.schema_issues import pydantic_issues
@@ -20,6 +22,7 @@ from acdef.compile.scope import Builtins, Scope
 from acdef.errors import Issue, ModelError
 from acdef.format.model import RIGID_BODY_STATES, RIGID_BODY_UNITS, Aircraft, Engine, EngineRef
 from acdef.format.yamlio import Located, load_yaml
+from acdef.io.untrusted import UnsafeFile, display, resolve
 from acdef.ir import Program
 
 
@@ -32,9 +35,10 @@ class LoadedEngine:
     path: Path
 
     @classmethod
-    def read(cls, path: Path) -> LoadedEngine:
-        """Read and validate an engine file; :class:`ModelError` (located in the file) if it is not one."""
-        doc = load_yaml(path)
+    def read(cls, path: Path, inside: Sequence[Path] | None = None) -> LoadedEngine:
+        """Read and validate an engine file (confined to the folders ``inside``, when given);
+        :class:`ModelError` (located in the file; a file that cannot be read: at line 0) if it is not one."""
+        doc = load_yaml(path, inside)
         try:
             return cls(Engine.model_validate(doc.data), doc, path)
         except ValidationError as exc:
@@ -45,6 +49,8 @@ class Builder:
     """Builds one Program for an aircraft (and its engines).
 
     ``engines`` gives engine files already loaded, by include name (they are not read again).
+    Every file the model names (engines, and the tables of the aircraft and its engines) must lie
+    inside :attr:`roots`: the aircraft's folder, or the bundled data (docs/security.md).
     """
 
     def __init__(self, ac: Aircraft, doc: Located, path: Path, overrides: tuple[str, ...] = (),
@@ -52,6 +58,7 @@ class Builder:
         self.ac = ac
         self.doc = doc
         self.path = path
+        self.roots = model_roots(path)
         self.issues: list[Issue] = []
         eng_states = [StateInfo(e.state, "percent", f"power level of engine {e.name}") for e in ac.engines]
         decl = [StateInfo(s.name, s.units, s.description) for s in ac.states]
@@ -80,7 +87,7 @@ class Builder:
         over = {n: p.input(n) for n in self.overrides}
         self.builtins.update(eom.derived_quantities(p, self.derived, ac, over))
         self.builtins.update(over)
-        scope = Scope(p, self.issues, self.builtins, self.doc, ac, self.path.parent)
+        scope = Scope(p, self.issues, self.builtins, self.doc, ac, self.path.parent, self.roots)
         # engines first: their thrust is visible to the aircraft's expressions
         thrusts = []
         trim_exprs: dict[str, int] = {}
@@ -145,16 +152,17 @@ class Builder:
         if e.name in self.loaded:
             return self.loaded[e.name]
         loc = ("engines", k, "file")
-        path = (self.path.parent / e.file).resolve()
-        try:
-            return LoadedEngine.read(path)
+        try:  # resolved first, so that messages in the engine file name its real path
+            return LoadedEngine.read(resolve(self.path.parent / e.file, self.roots), self.roots)
+        except UnsafeFile as exc:
+            self.issues.append(self.doc.issue(f"engine file '{display(e.file)}': {exc.reason}", loc, "unsafe_file"))
         except ModelError as exc:
             for i in exc.issues:
-                if i.code == "io":
-                    self.issues.append(self.doc.issue(f"engine file not found: {e.file}", loc, "missing_file"))
+                if i.code in ("missing_file", "unsafe_file") and i.line == 0:  # never read: at the `file:` value
+                    self.issues.append(self.doc.issue(f"engine file '{display(e.file)}': {i.message}", loc, i.code))
                 else:
                     self.issues.append(i)
-            return None
+        return None
 
     def _engine(self, k: int, e: EngineRef) -> tuple[EngineRecord, int] | None:
         """The engine's record and its scaled thrust node (lb), or ``None`` (reported)."""
@@ -170,7 +178,8 @@ class Builder:
         check_sources(spec, edoc, self.issues)
         check_polynomials(spec, edoc, self.issues)
         # the engine sees the aircraft's built-ins but not its variables
-        escope = Scope(self.prog, self.issues, self.builtins, edoc, spec, path.parent, e.name, e.parameters)
+        escope = Scope(self.prog, self.issues, self.builtins, edoc, spec, path.parent, self.roots, e.name,
+                       e.parameters)
         p = self.prog
         throttle = self.builtins.get(e.throttle)
         throttle_ref = self.builtins.refs.get(e.throttle)

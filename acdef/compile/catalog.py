@@ -4,7 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from acdef.data import DATA_DIR
 from acdef.errors import Issue, ModelError
+
+
+def model_roots(path: Path) -> tuple[Path, ...]:
+    """The folders that the files a model names may lie in: the folder of the model file ``path``
+    (not resolved: a symlinked model reads beside the link) and the bundled data."""
+    return (Path(path).absolute().parent, DATA_DIR)
 
 
 def bundled_dir() -> Path:

@@ -8,6 +8,7 @@ Every resolution is recorded in :attr:`Scope.record`, so later tools reuse it.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 
 from acdef.compile import eom
@@ -18,6 +19,14 @@ from acdef.errors import Issue, Loc
 from acdef.format.model import Aircraft, Engine, VariableDef
 from acdef.format.yamlio import Located
 from acdef.ir import Program, SourceLoc
+
+
+class _Cycle(ExprError):
+    """A dependency cycle: ``names`` from the name where it closes back to that name."""
+
+    def __init__(self, names: list[str]):
+        super().__init__("dependency cycle: " + " -> ".join(names), 0, "cycle")
+        self.names = names
 
 
 class Builtins:
@@ -40,10 +49,14 @@ class Builtins:
 
 
 class Scope:
-    """One file's names compiled on demand into ``prog``, cycle-checked; problems go to ``issues``."""
+    """One file's names compiled on demand into ``prog``, cycle-checked; problems go to ``issues``.
+
+    ``base`` is the folder of the file (its table paths are relative to it), ``roots`` the folders
+    those tables must lie in."""
 
     def __init__(self, prog: Program, issues: list[Issue], builtins: Builtins, doc: Located,
-                 spec: Aircraft | Engine, base: Path, key: str = "", params: dict[str, float] | None = None):
+                 spec: Aircraft | Engine, base: Path, roots: Sequence[Path], key: str = "",
+                 params: dict[str, float] | None = None):
         self.prog = prog
         self.issues = issues
         self.builtins = builtins
@@ -58,7 +71,7 @@ class Scope:
         self.constants.update(params or {})
         self.tables: dict[str, int] = {}
         for name, t in spec.tables.items():
-            td = load_table(self.prefix + name, t, spec.breakpoints, base, doc, ("tables", name), issues)
+            td = load_table(self.prefix + name, t, spec.breakpoints, base, roots, doc, ("tables", name), issues)
             if td is not None:
                 prog.tables.append(td)
                 self.tables[name] = len(prog.tables) - 1
@@ -106,18 +119,26 @@ class Scope:
         return self.builtins.get(n), self.builtins.refs.get(n)
 
     def variable(self, n: str) -> int:
+        """The node of variable or coefficient ``n``, compiled once.  A problem in its expression is
+        reported once, where it is written (a cycle: at the name where it closes), and whatever uses
+        ``n`` sees an already-reported :class:`ExprError`."""
         if n in self.var_nodes:
             v = self.var_nodes[n]
             if v is None:
                 raise ExprError(f"'{n}' could not be compiled (see its own error)", 0, "reported")
             return v
         if n in self._busy:
-            cyc = self._busy[self._busy.index(n):] + [n]
-            raise ExprError("dependency cycle: " + " -> ".join(cyc), 0, "cycle")
+            raise _Cycle(self._busy[self._busy.index(n):] + [n])
         self._busy.append(n)
         try:
             d = self.vars[n] if n in self.vars else self.coeffs[n]
             node = self.compile(d.expr if isinstance(d, VariableDef) else d, self.loc_of(n), raise_=True)
+        except ExprError as exc:
+            self.var_nodes[n] = None  # never compiled (nor reported) again
+            if isinstance(exc, _Cycle) and exc.names[0] == n:
+                self.issues.append(self.doc.issue(str(exc), self.loc_of(n), "cycle"))
+                raise ExprError(f"'{n}' could not be compiled (see its own error)", 0, "reported") from None
+            raise
         finally:
             self._busy.pop()
         assert node is not None  # raise_=True raises instead of returning None
@@ -131,15 +152,10 @@ class Scope:
         return ("coefficients", n) if n in self.coeffs and n not in self.body_coeffs else ("coefficients",)
 
     def named(self, n: str) -> int | None:
-        """Compile a variable or coefficient once; a cycle is reported where it closes."""
-        if n in self.var_nodes:
-            return self.var_nodes[n]
+        """Compile a variable or coefficient once (``None``: its problem is reported)."""
         try:
             return self.variable(n)
-        except ExprError as exc:
-            if exc.code == "cycle":
-                self.issues.append(self.doc.issue(str(exc), self.loc_of(n), "cycle"))
-            self.var_nodes[n] = None
+        except ExprError:
             return None
 
     def call(self, f: str, args: list[int]) -> int | None:

@@ -7,7 +7,10 @@ grids; CSV problems are located in the CSV file itself.
 from __future__ import annotations
 
 import csv
-import re
+import io
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -16,15 +19,21 @@ import numpy as np
 from acdef.errors import Issue
 from acdef.format.model import BreakpointSet, Table
 from acdef.format.yamlio import Located
+from acdef.io.limits import MAX_CSV_FIELD, MAX_TABLE_CELLS
+from acdef.io.untrusted import UnsafeFile, display, read_text, resolve
 from acdef.ir import TableData
 
 Array = np.ndarray[Any, np.dtype[np.float64]]
 
 
-def load_table(name: str, t: Table, bpsets: dict[str, BreakpointSet], base: Path, doc: Located,
-               loc: tuple[str | int, ...], issues: list[Issue]) -> TableData | None:
+def load_table(name: str, t: Table, bpsets: dict[str, BreakpointSet], base: Path, roots: Sequence[Path],
+               doc: Located, loc: tuple[str | int, ...], issues: list[Issue]) -> TableData | None:
     """Table ``t`` (named ``name`` in the Program) with its breakpoints and values, scaled; ``None``
-    after reporting to ``issues`` (located at ``loc`` in ``doc``, or in the CSV file) if it is invalid."""
+    after reporting to ``issues`` (located at ``loc`` in ``doc``, or in the CSV file) if it is invalid.
+
+    A CSV ``file`` is relative to ``base`` and must lie inside one of ``roots`` (see
+    :mod:`acdef.io.untrusted`); a file that cannot be read is reported at the ``file:`` value,
+    naming the path and never the file's contents."""
     bps: list[Array | None] = []
     for k, ax in enumerate(t.axes):
         given = ax.breakpoints
@@ -46,7 +55,7 @@ def load_table(name: str, t: Table, bpsets: dict[str, BreakpointSet], base: Path
             return None
         try:
             values = np.asarray(t.data, dtype=float)
-        except (ValueError, TypeError):
+        except (ValueError, TypeError, OverflowError):
             issues.append(doc.issue("table data must be a rectangular nested list of numbers", loc + ("data",),
                                     "table_shape"))
             return None
@@ -57,19 +66,22 @@ def load_table(name: str, t: Table, bpsets: dict[str, BreakpointSet], base: Path
             return None
     else:
         assert t.file is not None  # the schema requires data or file
-        csv_path = (base / t.file).resolve()
-        if not csv_path.is_file():
-            issues.append(doc.issue(f"table file not found: {t.file} (looked in {base})", loc + ("file",),
-                                    "missing_file"))
+        try:
+            csv_path = resolve(base / t.file, roots)
+            text = read_text(csv_path, roots, encoding="utf-8-sig")
+        except UnsafeFile as exc:
+            why = exc.reason + (f" (looked in {display(str(base))})" if exc.missing else "")
+            issues.append(doc.issue(f"table file '{display(t.file)}': {why}", loc + ("file",),
+                                    "missing_file" if exc.missing else "unsafe_file"))
             return None
-        values_or_err = read_csv_table(csv_path, t, bps)
-        if isinstance(values_or_err, str):
-            m = re.match(r"line (\d+): (.*)", values_or_err)
-            if m:  # point into the CSV file itself
-                issues.append(Issue(f"{m.group(2)} (table {name})", str(csv_path), int(m.group(1)), 1,
-                                    loc + ("file",), "table_csv"))
+        values_or_err = read_csv_table(text, t, bps)
+        if isinstance(values_or_err, CsvError):
+            if values_or_err.line:  # point into the CSV file itself
+                issues.append(Issue(f"{values_or_err.message} (table {name})", str(csv_path), values_or_err.line,
+                                    1, loc + ("file",), "table_csv"))
             else:
-                issues.append(doc.issue(f"{t.file}: {values_or_err}", loc + ("file",), "table_csv"))
+                issues.append(doc.issue(f"{display(t.file)}: {values_or_err.message}", loc + ("file",),
+                                        "table_csv"))
             return None
         full, values = values_or_err
     ok = True
@@ -86,64 +98,102 @@ def load_table(name: str, t: Table, bpsets: dict[str, BreakpointSet], base: Path
             issues.append(doc.issue(f"breakpoints must be strictly increasing (axis {k + 1}: {b[j]:g} then"
                                     f" {b[j + 1]:g})", loc + ("axes", k, "breakpoints"), "breakpoints"))
             ok = False
-    if not np.all(np.isfinite(values)):
-        issues.append(doc.issue("table data contains NaN or infinity", loc, "table_values"))
+    with np.errstate(over="ignore", invalid="ignore"):
+        scaled = values * t.scale
+    if not np.all(np.isfinite(scaled)):
+        issues.append(doc.issue("table data contains NaN or infinity" + (" once scaled" if np.all(
+            np.isfinite(values)) else ""), loc, "table_values"))
         ok = False
     if not ok:
         return None
-    return TableData(name, [np.ascontiguousarray(b) for b in full], np.ascontiguousarray(values * t.scale),
+    return TableData(name, [np.ascontiguousarray(b) for b in full], np.ascontiguousarray(scaled),
                      [a.extrapolate for a in t.axes], t.source, t.description)
 
 
-def read_csv_table(path: Path, t: Table, bps: list[Array | None]) -> tuple[list[Array], Array] | str:
-    """Long-format CSV -> (breakpoints, values), or an error message naming the CSV line.
+@dataclass(frozen=True)
+class CsvError:
+    """A problem in a table CSV: its message and the CSV line (0: the file as a whole)."""
 
-    ``bps`` gives the declared breakpoints per axis (``None``: taken from the file)."""
+    message: str
+    line: int = 0
+
+
+def _csv_rows(text: str) -> list[tuple[int, list[str]]] | CsvError:
+    """(first line, fields) of every row that is not empty or a ``#`` comment; fields are capped at
+    ``MAX_CSV_FIELD`` characters."""
+    lines = list(io.StringIO(text, newline=""))
+    reader = csv.reader(lines)
+    rows: list[tuple[int, list[str]]] = []
+    old = csv.field_size_limit(MAX_CSV_FIELD)
     try:
-        with path.open(newline="", encoding="utf-8-sig") as fh:
-            lines = list(fh)
-    except UnicodeDecodeError:
-        return "not a UTF-8 text file"
-    rows = [(n, r) for n, r in enumerate(csv.reader(lines), start=1)
-            if r and not lines[n - 1].lstrip().startswith("#")]
+        start = 1
+        for r in reader:
+            if r and not lines[start - 1].lstrip().startswith("#"):
+                rows.append((start, r))
+            start = reader.line_num + 1
+    except csv.Error as exc:
+        return CsvError(display(str(exc)), start)
+    finally:
+        csv.field_size_limit(old)
+    return rows
+
+
+def read_csv_table(text: str, t: Table, bps: list[Array | None]) -> tuple[list[Array], Array] | CsvError:
+    """Long-format CSV text -> (breakpoints, values), or the problem (with its CSV line).
+
+    ``bps`` gives the declared breakpoints per axis (``None``: taken from the file).  The grid's
+    completeness and size (``MAX_TABLE_CELLS``) are checked before it is allocated."""
+    rows = _csv_rows(text)
+    if isinstance(rows, CsvError):
+        return rows
     if not rows:
-        return "empty CSV file"
-    header = [h.strip() for h in rows[0][1]]
+        return CsvError("empty CSV file")
+    hline, raw = rows[0]
+    header = [h.strip() for h in raw]
+    twice = sorted({h for h in header if header.count(h) > 1})
+    if twice:
+        return CsvError(f"column(s) {', '.join(display(h) for h in twice)} appear more than once in the header",
+                        hline)
     col = t.column or "value"
     need = [a.name for a in t.axes] + [col] + list(t.select)
     missing = [c for c in need if c not in header]
     if missing:
-        return f"line {rows[0][0]}: missing column(s) {', '.join(missing)}; header is {', '.join(header)}"
+        return CsvError(f"missing column(s) {display(', '.join(missing))}; header is {display(', '.join(header))}",
+                        hline)
     pos = {h: i for i, h in enumerate(header)}
     pts: dict[tuple[float, ...], float] = {}
     for n, r in rows[1:]:
         if len(r) != len(header):
-            return f"line {n}: {len(r)} values, the header has {len(header)}"
+            return CsvError(f"{len(r)} values, the header has {len(header)}", n)
         if any(r[pos[c]].strip() != v for c, v in t.select.items()):
             continue
         try:
             key = tuple(float(r[pos[a.name]]) for a in t.axes)
             val = float(r[pos[col]])
         except ValueError:
-            return f"line {n}: not a number"
+            return CsvError("not a number", n)
         if not (np.all(np.isfinite(key)) and np.isfinite(val)):
-            return f"line {n}: values must be finite (no nan/inf)"
+            return CsvError("values must be finite (no nan/inf)", n)
         if key in pts:
-            return f"line {n}: grid point {key} appears twice"
+            return CsvError(f"grid point {key} appears twice", n)
         pts[key] = val
     if not pts:
-        return "no data rows (check 'select')"
+        return CsvError("no data rows (check 'select')")
     out_bps: list[Array] = []
+    index: list[dict[float, int]] = []  # per axis: a value in the file -> its grid index
     for k, b in enumerate(bps):
         vals = np.array(sorted({p[k] for p in pts}))
+        index.append({float(v): i for i, v in enumerate(vals)})
         if b is not None and (len(vals) != len(b) or not np.allclose(vals, np.sort(b))):
-            return f"axis '{t.axes[k].name}' values in the file do not match the declared breakpoints"
+            return CsvError(f"axis '{display(t.axes[k].name)}' values in the file do not match the declared "
+                            "breakpoints")
         out_bps.append(np.asarray(vals if b is None else b, dtype=float))
-    shape = tuple(len(b) for b in out_bps)
-    values = np.full(shape, np.nan)
+    cells = math.prod(len(b) for b in out_bps)
+    if cells > len(pts):  # every point is on the grid and none repeats: only a count is missing
+        return CsvError(f"grid is incomplete: {cells - len(pts):,} of {cells:,} points missing")
+    if cells > MAX_TABLE_CELLS:
+        return CsvError(f"{cells:,} grid points is over the limit of {MAX_TABLE_CELLS:,}")
+    values = np.empty(tuple(len(b) for b in out_bps))
     for key, val in pts.items():
-        idx = tuple(int(np.searchsorted(out_bps[k], key[k])) for k in range(len(key)))
-        values[idx] = val
-    if np.isnan(values).any():
-        return f"grid is incomplete: {int(np.isnan(values).sum())} of {values.size} points missing"
+        values[tuple(m[x] for m, x in zip(index, key))] = val
     return out_bps, values

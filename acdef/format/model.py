@@ -14,6 +14,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from acdef.io.limits import MAX_TABLE_AXES
+
 Name = Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$", description="An identifier usable in expressions.")]
 Expr = Annotated[str, Field(min_length=1,
                             description="An expression in the acdef expression language (docs/format.md).")]
@@ -129,7 +131,7 @@ class Axis(Strict):
 class Table(Strict):
     """N-D gridded table, multilinear interpolation. ``data`` nests with the first axis outermost."""
 
-    axes: list[Axis] = Field(min_length=1)
+    axes: list[Axis] = Field(min_length=1, max_length=MAX_TABLE_AXES)
     data: list[Any] | None = None
     file: str | None = Field(None, description="Long-format CSV beside the YAML: one column per axis + a value column.")
     column: str | None = Field(None, description="Value column in the CSV (default 'value').")

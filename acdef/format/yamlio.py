@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from acdef.errors import Issue, Loc, ModelError
+from acdef.io.limits import MAX_INT_DIGITS, MAX_NESTING, MAX_YAML_NODES
+from acdef.io.untrusted import UnsafeFile, display, read_bytes
 
 #: (line, column), both 1-based
 Position = tuple[int, int]
@@ -24,11 +27,6 @@ Loader.add_implicit_resolver(
                 |[-+]?(?:[0-9][0-9_]*)?\.[0-9_]+(?:[eE][-+]?[0-9]+)?
                 |[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$""", re.X),
     list("-+0123456789."))
-
-
-def safe_load(text: str) -> Any:
-    """Parse YAML text with :class:`Loader` (used for --set values too)."""
-    return yaml.load(text, Loader=Loader)
 
 
 class Located:
@@ -83,71 +81,160 @@ class Located:
         return Issue(message, self.file, line, col, tuple(loc), code)
 
 
-def _walk(node: yaml.Node, path: Loc, out: dict[Loc, Position], values: dict[Loc, Position]) -> None:
-    """Record positions; a mapping key's own position wins over its value's."""
-    out.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
-    if isinstance(node, yaml.ScalarNode):
-        quoted = 1 if node.style in ('"', "'") else 0
-        values[path] = (node.start_mark.line + 1, node.start_mark.column + 1 + quoted)
-    elif isinstance(node, yaml.MappingNode):
-        for k, v in node.value:
-            out[path + (k.value,)] = (k.start_mark.line + 1, k.start_mark.column + 1)
-            _walk(v, path + (k.value,), out, values)
-    elif isinstance(node, yaml.SequenceNode):
-        for i, v in enumerate(node.value):
-            _walk(v, path + (i,), out, values)
+class LimitError(yaml.MarkedYAMLError):  # type: ignore[misc]  # yaml is Any
+    """A YAML document over a limit of :mod:`acdef.io.limits` (a ``yaml.YAMLError``, located)."""
+
+    def __init__(self, problem: str, mark: Any):
+        super().__init__(problem=problem, problem_mark=mark)
 
 
-def _duplicate_keys(node: yaml.Node, path: Loc) -> list[tuple[Loc, Any, Any]]:
-    """(path, key node, first key node) for every repeated mapping key (YAML would keep the last)."""
-    out = []
-    if isinstance(node, yaml.MappingNode):
-        seen: dict[str, Any] = {}
-        for k, v in node.value:
-            if isinstance(k, yaml.ScalarNode):
-                if k.value in seen:
-                    out.append((path + (k.value,), k, seen[k.value]))
-                else:
-                    seen[k.value] = k
-            out += _duplicate_keys(v, path + (k.value,))
-    elif isinstance(node, yaml.SequenceNode):
-        for i, v in enumerate(node.value):
-            out += _duplicate_keys(v, path + (i,))
-    return out
+def _int_checked(loader: Loader, node: yaml.ScalarNode) -> Any:
+    """``!!int`` with its length capped before conversion (Python refuses 4,300+ digits anyway)."""
+    text = str(node.value).replace("_", "").lstrip("+-")
+    if len(text) > MAX_INT_DIGITS:
+        raise LimitError(f"an integer of {len(text):,} digits (at most {MAX_INT_DIGITS} are allowed)",
+                         node.start_mark)
+    return yaml.SafeLoader.construct_yaml_int(loader, node)
 
 
-def load_yaml(path: str | Path) -> Located:
-    """Read a YAML file; raise :class:`ModelError` with a located message on syntax errors."""
-    path = Path(path)
+Loader.add_constructor("tag:yaml.org,2002:int", _int_checked)
+
+
+def check_limits(text: str) -> None:
+    """Raise :class:`LimitError` (or a YAML syntax error) before composing ``text`` if it nests deeper
+    than ``MAX_NESTING``, holds a recursive alias, or expands through aliases to more than
+    ``MAX_YAML_NODES`` nodes.  One pass over the parser's events: an alias counts the size and
+    height its anchor had when it was closed, so nothing is expanded to be counted."""
+    sizes: dict[str, tuple[int, int]] = {}  # anchor -> (expanded nodes, height in collections)
+    stack: list[list[Any]] = []  # open collections: [anchor, total at start, height of tallest child]
+    total = 0
+
+    def add(size: int, height: int, mark: Any) -> None:
+        nonlocal total
+        total += size
+        if total > MAX_YAML_NODES:
+            raise LimitError(f"the document expands to over {MAX_YAML_NODES:,} YAML nodes (through aliases)",
+                             mark)
+        if len(stack) + height > MAX_NESTING:
+            raise LimitError(f"nesting deeper than {MAX_NESTING} levels", mark)
+        if stack:
+            stack[-1][2] = max(stack[-1][2], height)
+
+    for ev in yaml.parse(text, Loader=Loader):
+        if isinstance(ev, yaml.AliasEvent):
+            if any(f[0] == ev.anchor for f in stack):
+                raise LimitError(f"recursive alias *{ev.anchor} (a value that contains itself)", ev.start_mark)
+            size, height = sizes.get(ev.anchor, (1, 0))  # an undefined alias is the composer's error
+            add(size, height, ev.start_mark)
+        elif isinstance(ev, yaml.ScalarEvent):
+            add(1, 0, ev.start_mark)
+            if ev.anchor is not None:
+                sizes[ev.anchor] = (1, 0)
+        elif isinstance(ev, yaml.CollectionStartEvent):
+            if len(stack) + 1 > MAX_NESTING:
+                raise LimitError(f"nesting deeper than {MAX_NESTING} levels", ev.start_mark)
+            stack.append([ev.anchor, total, 0])
+            add(1, 0, ev.start_mark)
+        elif isinstance(ev, yaml.CollectionEndEvent):
+            anchor, start, tallest = stack.pop()
+            height = tallest + 1
+            if stack:
+                stack[-1][2] = max(stack[-1][2], height)
+            if anchor is not None:
+                sizes[anchor] = (total - start, height)
+
+
+def safe_load(text: str) -> Any:
+    """Parse YAML text with :class:`Loader`, within the limits (used for --set values too)."""
+    check_limits(text)
+    return yaml.load(text, Loader=Loader)
+
+
+def _key(k: yaml.Node) -> str:
+    return str(k.value) if isinstance(k, yaml.ScalarNode) else "?"  # a complex key: the constructor's error
+
+
+def _walk(root: yaml.Node, out: dict[Loc, Position], values: dict[Loc, Position],
+          dups: list[tuple[Loc, Any, Any]]) -> None:
+    """Record positions (a mapping key's own position wins over its value's) and repeated mapping
+    keys (YAML would keep the last), visiting every node once: an alias's target is not walked again."""
+    seen: set[int] = set()
+
+    def walk(node: yaml.Node, path: Loc) -> None:
+        out.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
+        if isinstance(node, yaml.ScalarNode):
+            quoted = 1 if node.style in ('"', "'") else 0
+            values.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1 + quoted))
+            return
+        if id(node) in seen:
+            return
+        seen.add(id(node))
+        if isinstance(node, yaml.MappingNode):
+            first: dict[str, Any] = {}
+            for k, v in node.value:
+                here = path + (_key(k),)
+                if isinstance(k, yaml.ScalarNode):
+                    if k.value in first:
+                        dups.append((here, k, first[k.value]))
+                    else:
+                        first[k.value] = k
+                out[here] = (k.start_mark.line + 1, k.start_mark.column + 1)
+                walk(v, here)
+        elif isinstance(node, yaml.SequenceNode):
+            for i, v in enumerate(node.value):
+                walk(v, path + (i,))
+
+    walk(root, ())
+
+
+def load_yaml(path: str | Path, inside: Sequence[str | Path] | None = None) -> Located:
+    """Read a YAML file (a regular file, size-capped, confined to ``inside`` when given: see
+    :mod:`acdef.io.untrusted`); raise :class:`ModelError` with a located message on any problem."""
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ModelError([Issue(f"cannot read file: {exc.strerror}", str(path), 0, 0, (), "io")]) from None
+        raw = read_bytes(path, inside)
+    except UnsafeFile as exc:
+        code = "missing_file" if exc.missing else "unsafe_file"
+        raise ModelError([Issue(exc.reason, exc.path, 0, 0, (), code)]) from None
+    try:
+        text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise ModelError([Issue(f"not a UTF-8 text file (byte {exc.start})", str(path), 1, 1, (), "io")]) from None
+        line = raw.count(b"\n", 0, exc.start) + 1
+        col = exc.start - (raw.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise ModelError([Issue(f"not a UTF-8 text file (byte {exc.start})", display(str(path)), line, col, (),
+                                "encoding")]) from None
     return load_yaml_text(text, str(path))
 
 
 def load_yaml_text(text: str, file: str = "<input>") -> Located:
+    """Parse YAML ``text`` (named ``file`` in messages) within the limits, with positions."""
+    positions: dict[Loc, Position] = {}
+    values: dict[Loc, Position] = {}
+    dups: list[tuple[Loc, Any, Any]] = []
     try:
-        node = yaml.compose(text, Loader=Loader)
-        data = yaml.load(text, Loader=Loader)
+        check_limits(text)
+        loader = Loader(text)
+        try:
+            node = loader.get_single_node()
+            if node is not None:
+                _walk(node, positions, values, dups)
+                if dups:
+                    raise ModelError([Issue(f"duplicate key '{display(k.value)}' (first at line "
+                                            f"{first.start_mark.line + 1})", file, k.start_mark.line + 1,
+                                            k.start_mark.column + 1, path, "duplicate_key")
+                                      for path, k, first in dups])
+            data = loader.construct_document(node) if node is not None else None
+        finally:
+            loader.dispose()
+    except LimitError as exc:
+        mark = exc.problem_mark
+        raise ModelError([Issue(str(exc.problem), file, mark.line + 1, mark.column + 1, (), "yaml_limit")]) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark else (0, 0)
         msg = f"YAML syntax error: {exc.problem or exc.context}"
-        raise ModelError([Issue(msg, file, line, col, (), "yaml_syntax")]) from None
+        raise ModelError([Issue(display(msg), file, line, col, (), "yaml_syntax")]) from None
     except yaml.YAMLError as exc:
-        raise ModelError([Issue(f"YAML error: {exc}", file, 1, 1, (), "yaml_syntax")]) from None
-    positions: dict[Loc, Position] = {}
-    values: dict[Loc, Position] = {}
-    if node is not None:
-        dups = _duplicate_keys(node, ())
-        if dups:
-            raise ModelError([Issue(f"duplicate key '{k.value}' (first at line {first.start_mark.line + 1})", file,
-                                    k.start_mark.line + 1, k.start_mark.column + 1, path, "duplicate_key")
-                              for path, k, first in dups])
-        _walk(node, (), positions, values)
+        raise ModelError([Issue(display(f"YAML error: {exc}"), file, 1, 1, (), "yaml_syntax")]) from None
     doc = Located(data, positions, file, values)
     doc.lines = text.splitlines()
     return doc

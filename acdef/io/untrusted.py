@@ -24,7 +24,17 @@ from acdef.io.limits import MAX_FILE_BYTES
 
 
 class UnsafeFile(ValueError):
-    """A file that must not (or cannot) be read; the message is safe to show."""
+    """A file that must not (or cannot) be read; the message is safe to show.
+
+    ``str()`` is ``"<path>: <reason>"``; :attr:`reason` alone lets a caller name the path its own
+    way, and :attr:`missing` tells "no such file" from a refusal.
+    """
+
+    def __init__(self, path: str | os.PathLike[str], reason: str, missing: bool = False):
+        self.path = display(os.fspath(path))
+        self.reason = reason
+        self.missing = missing
+        super().__init__(f"{self.path}: {reason}")
 
 
 def display(text: str) -> str:
@@ -46,20 +56,20 @@ def resolve(path: str | Path, inside: Sequence[str | Path] | None = None) -> Pat
     """The resolved path, checked against ``inside`` (a list of folders) when given."""
     text = os.fspath(path)
     if "\x00" in text:
-        raise UnsafeFile(f"{display(text)}: the path contains a NUL byte")
+        raise UnsafeFile(text, "the path contains a NUL byte")
     if text == "":
-        raise UnsafeFile("empty path")
+        raise UnsafeFile(text, "empty path")
     p = Path(text)
     try:
         real = p.resolve(strict=False)
     except (OSError, RuntimeError) as exc:  # a symlink loop
-        raise UnsafeFile(f"{display(text)}: cannot resolve the path ({exc.__class__.__name__})") from None
+        raise UnsafeFile(text, f"cannot resolve the path ({exc.__class__.__name__})") from None
     if inside is not None:
         roots = [Path(r).resolve() for r in inside]
         if not _inside(real, roots):
             where = " or ".join(display(str(r)) for r in roots)
-            raise UnsafeFile(f"{display(text)}: the path leaves the model's folder ({where}); "
-                             "files a model names must lie inside it")
+            raise UnsafeFile(text, f"the path leaves the model's folder ({where}); "
+                                   "files a model names must lie inside it")
     return real
 
 
@@ -67,26 +77,25 @@ def read_bytes(path: str | Path, inside: Sequence[str | Path] | None = None,
                max_bytes: int = MAX_FILE_BYTES) -> bytes:
     """The contents of a regular file of at most ``max_bytes`` (see the module docstring)."""
     real = resolve(path, inside)
-    shown = display(os.fspath(path))
     try:
         st = os.stat(real)
     except FileNotFoundError:
-        raise UnsafeFile(f"{shown}: no such file") from None
+        raise UnsafeFile(path, "no such file", missing=True) from None
     except OSError as exc:
-        raise UnsafeFile(f"{shown}: cannot read file: {exc.strerror}") from None
+        raise UnsafeFile(path, f"cannot read file: {exc.strerror}") from None
     if stat.S_ISDIR(st.st_mode):
-        raise UnsafeFile(f"{shown}: is a directory, not a file")
+        raise UnsafeFile(path, "is a directory, not a file")
     if not stat.S_ISREG(st.st_mode):
-        raise UnsafeFile(f"{shown}: not a regular file (a device, FIFO or socket is never read)")
+        raise UnsafeFile(path, "not a regular file (a device, FIFO or socket is never read)")
     if st.st_size > max_bytes:
-        raise UnsafeFile(f"{shown}: {st.st_size:,} bytes is over the limit of {max_bytes:,} bytes")
+        raise UnsafeFile(path, f"{st.st_size:,} bytes is over the limit of {max_bytes:,} bytes")
     try:
         fd = os.open(real, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0))
     except OSError as exc:
-        raise UnsafeFile(f"{shown}: cannot read file: {exc.strerror}") from None
+        raise UnsafeFile(path, f"cannot read file: {exc.strerror}") from None
     try:
         if not stat.S_ISREG(os.fstat(fd).st_mode):  # swapped between stat and open
-            raise UnsafeFile(f"{shown}: not a regular file")
+            raise UnsafeFile(path, "not a regular file")
         chunks, total = [], 0
         while True:
             chunk = os.read(fd, 1 << 20)
@@ -94,10 +103,10 @@ def read_bytes(path: str | Path, inside: Sequence[str | Path] | None = None,
                 break
             total += len(chunk)
             if total > max_bytes:
-                raise UnsafeFile(f"{shown}: over the limit of {max_bytes:,} bytes")
+                raise UnsafeFile(path, f"over the limit of {max_bytes:,} bytes")
             chunks.append(chunk)
     except OSError as exc:
-        raise UnsafeFile(f"{shown}: cannot read file: {exc.strerror}") from None
+        raise UnsafeFile(path, f"cannot read file: {exc.strerror}") from None
     finally:
         os.close(fd)
     return b"".join(chunks)
@@ -110,4 +119,4 @@ def read_text(path: str | Path, inside: Sequence[str | Path] | None = None,
     try:
         return data.decode(encoding)
     except UnicodeDecodeError as exc:
-        raise UnsafeFile(f"{display(os.fspath(path))}: not a UTF-8 text file (byte {exc.start})") from None
+        raise UnsafeFile(path, f"not a UTF-8 text file (byte {exc.start})") from None
