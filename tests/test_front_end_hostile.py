@@ -370,3 +370,16 @@ def test_a_broken_variable_that_a_coefficient_uses_is_reported_once(tmp_path, ol
     assert len(issues) == 1 and issues[0].code == code and issues[0].loc[:2] == ("variables", "CL"), \
         [str(i) for i in issues]
 
+
+
+# --- 6. the documented limits are the real ones ------------------------------------------------------
+
+def test_security_md_lists_every_limit_with_its_value():
+    from acdef.io import limits
+
+    doc = (Path(__file__).resolve().parent.parent / "docs" / "security.md").read_text()
+    rows = {ln.split("|")[1].strip(" `"): ln for ln in doc.splitlines() if ln.startswith("| `MAX_")}
+    names = [n for n in vars(limits) if n.startswith("MAX_")]
+    assert sorted(rows) == sorted(names)
+    for n in names:
+        assert f"{getattr(limits, n):,}" in rows[n].split("|")[2], n

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import reprlib
+
 from pydantic import ValidationError
 
 from acdef.errors import Issue
 from acdef.format.yamlio import Located
+from acdef.io.untrusted import display
 
 #: type tags pydantic inserts into a location for union branches
 _BRANCH_TAGS = ("str", "float", "int", "list[float]")
@@ -16,6 +19,22 @@ def _is_branch_tag(part: str | int) -> bool:
                                       or part.startswith(("function-", "constrained-")))
 
 
+_REPR = reprlib.Repr()
+_REPR.maxstring = _REPR.maxother = _REPR.maxlong = 60
+_REPR.maxlevel, _REPR.maxlist, _REPR.maxdict = 2, 4, 4
+
+
+def _shown(value: object) -> str:
+    """A short ``repr`` of an input value for a message (the value may be a large structure built
+    from aliases, or a long string), control characters escaped."""
+    return display(_REPR.repr(value))
+
+
+def _key(part: str | int) -> str:
+    text = str(part)
+    return display(text if len(text) <= 60 else text[:60] + "...")
+
+
 def pydantic_issues(exc: ValidationError, doc: Located) -> list[Issue]:
     """One issue per distinct (place, message), located in ``doc``."""
     out = []
@@ -23,15 +42,15 @@ def pydantic_issues(exc: ValidationError, doc: Located) -> list[Issue]:
         clean = tuple(p for p in e["loc"] if not _is_branch_tag(p))
         typ = e["type"]
         if typ == "extra_forbidden":
-            msg = f"unknown key '{clean[-1]}'"
+            msg = f"unknown key '{_key(clean[-1])}'"
         elif typ == "missing":
-            msg = f"missing required key '{clean[-1]}'"
+            msg = f"missing required key '{_key(clean[-1])}'"
         else:
             msg = e["msg"]
             if typ.endswith("_type") or typ.endswith("_parsing"):
-                msg += f" (got {e.get('input')!r})"
+                msg += f" (got {_shown(e.get('input'))})"
             if clean:
-                msg = f"{clean[-1]}: {msg}"
+                msg = f"{_key(clean[-1])}: {msg}"
         line, col = doc.where(clean)
         out.append(Issue(msg, doc.file, line, col, clean, typ))
     # dedupe identical messages at the same place (union branches repeat them)

@@ -18,6 +18,7 @@ from acdef.compile.tables import load_table
 from acdef.errors import Issue, Loc
 from acdef.format.model import Aircraft, Engine, VariableDef
 from acdef.format.yamlio import Located
+from acdef.io.untrusted import display
 from acdef.ir import Program, SourceLoc
 
 
@@ -218,7 +219,7 @@ class Scope:
             if raise_ and exc.code in ("cycle",):
                 raise
             line, col = self.doc.value_where(loc, lead + exc.col)
-            where = f" in '{text.strip()}'" if len(text) < 120 else ""
+            where = f" in '{display(text.strip())}'" if len(text) < 120 else ""
             self.issues.append(Issue(f"{exc}{where}", self.doc.file, line, col, loc, exc.code))
             if raise_:
                 raise ExprError(str(exc), 0, "reported") from None
