@@ -29,7 +29,7 @@ from acdef.data import AIRCRAFT_DIR, DATA_DIR
 
 TIME_BOUND = 20.0
 #: examples per test; ACDEF_FUZZ_EXAMPLES=500 for a longer hunt
-EXAMPLES = int(os.environ.get("ACDEF_FUZZ_EXAMPLES", "20"))
+EXAMPLES = int(os.environ.get("ACDEF_FUZZ_EXAMPLES", "30"))
 _opened: list[str] | None = None
 
 
