@@ -17,6 +17,7 @@ import yaml
 from acdef.data import SCHEMA_DIR
 from acdef.errors import Issue, ModelError
 from acdef.format.schema import FILES
+from acdef.format.yamlio import FLOAT_FIRST, FLOAT_RE
 from acdef.interop.daveml.bind import Doc
 from acdef.interop.daveml.documents import DaveImport
 from acdef.io.atomic import atomic_write
@@ -56,6 +57,7 @@ def _dict(dumper: yaml.SafeDumper, data: dict[str, Any]) -> Any:
     return dumper.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=flow)
 
 
+_Dumper.add_implicit_resolver("tag:yaml.org,2002:float", FLOAT_RE, FLOAT_FIRST)  # quote what Loader reads as a float
 _Dumper.add_representer(str, _str)
 _Dumper.add_representer(list, _list)
 _Dumper.add_representer(dict, _dict)
