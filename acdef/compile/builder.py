@@ -16,6 +16,7 @@ from pydantic import ValidationError
 from acdef.compile import eom
 from acdef.compile.catalog import model_roots
 from acdef.compile.checks import check_aircraft, check_polynomials, check_sources
+from acdef.compile.mass import check_mass_1_1
 from acdef.compile.record import Built, EngineRecord, Expression, Ref, StateInfo
 from acdef.compile.schema_issues import pydantic_issues
 from acdef.compile.scope import Builtins, Scope
@@ -79,6 +80,7 @@ class Builder:
         ac, p = self.ac, self.prog
         check_aircraft(ac, self.doc, self.issues)
         eom.check_rate_names(ac, self.doc, self.issues)
+        check_mass_1_1(ac, self.doc, self.issues)
         # inputs and derived quantities (atmosphere, nondimensional rates, mass data)
         for st in self.states:
             self.builtins.bind(st.name, p.input(st.name), Ref("state", st.name))

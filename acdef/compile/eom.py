@@ -14,6 +14,7 @@ import math
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
+from acdef.compile import mass as mass_ref
 from acdef.errors import Issue
 from acdef.ir import DEG, Kind, Node, Program
 from acdef.ir.rewrite import depends, non_affine, substitute, substituted
@@ -171,18 +172,23 @@ def equations_of_motion(p: Program, e: dict[str, int], c: dict[str, int], thrust
     vovt = div(v, vt)
     betadot = div(sub(mul(vt, vdot), mul(v, vtdot)),
                   mul(mul(vt, vt), op("sqrt", sub(K(1.0), mul(vovt, vovt)))))
-    # (6), (7)
-    c1, c2, c3, c4, c5, c6, c7, c8, c9 = [K(x) for x in inertia_constants(m.Ix, m.Iy, m.Iz, m.Ixz)]
+    # (6), (7); format 1.1: moments moved to the c.g., the full inertia tensor (acdef.compile.mass)
     heng = e["h_eng"]
     qSb = mul(qS, e["b"])
     qSc = mul(qS, e["cbar"])
-    Cl, Cm, Cn = c["Cl"], c["Cm"], c["Cn"]
-    pdot = add(mul(add(add(mul(c1, r), mul(c2, pp)), mul(c4, heng)), q),
-               mul(qSb, add(mul(c3, Cl), mul(c4, Cn))))
-    qdot = add(sub(mul(sub(mul(c5, pp), mul(c7, heng)), r), mul(c6, sub(mul(pp, pp), mul(r, r)))),
-               mul(mul(qSc, c7), Cm))
-    rdot = add(mul(add(sub(mul(c8, pp), mul(c2, r)), mul(c9, heng)), q),
-               mul(qSb, add(mul(c4, Cl), mul(c9, Cn))))
+    about_cg = mass_ref.moments_about_cg(p, e, c, ac)
+    Cl, Cm, Cn = about_cg["Cl"], about_cg["Cm"], about_cg["Cn"]
+    if mass_ref.full_tensor(m):
+        pdot, qdot, rdot = mass_ref.body_rate_derivatives(
+            p, m, (pp, q, r), (mul(qSb, Cl), mul(qSc, Cm), mul(qSb, Cn)), (heng, K(0.0), K(0.0)))
+    else:
+        c1, c2, c3, c4, c5, c6, c7, c8, c9 = [K(x) for x in inertia_constants(m.Ix, m.Iy, m.Iz, m.Ixz)]
+        pdot = add(mul(add(add(mul(c1, r), mul(c2, pp)), mul(c4, heng)), q),
+                   mul(qSb, add(mul(c3, Cl), mul(c4, Cn))))
+        qdot = add(sub(mul(sub(mul(c5, pp), mul(c7, heng)), r), mul(c6, sub(mul(pp, pp), mul(r, r)))),
+                   mul(mul(qSc, c7), Cm))
+        rdot = add(mul(add(sub(mul(c8, pp), mul(c2, r)), mul(c9, heng)), q),
+                   mul(qSb, add(mul(c4, Cl), mul(c9, Cn))))
     # (8)
     qs_rc = add(mul(q, sph), mul(r, cph))
     phidot = add(pp, mul(op("tan", th), qs_rc))
@@ -202,6 +208,8 @@ def equations_of_motion(p: Program, e: dict[str, int], c: dict[str, int], thrust
             "rho": e["rho"], "alpha_deg": e["alpha_deg"], "beta_deg": e["beta_deg"],
             "gamma": op("asin", op("max", K(-1.0), op("min", K(1.0), div(hdot, vt)))),
             "udot": udot, "vdot": vdot, "wdot": wdot}
+    if about_cg is not c:
+        outs.update({"Cl_cg": Cl, "Cm_cg": Cm, "Cn_cg": Cn})
     return [vtdot, alphadot, betadot, phidot, thetadot, psidot, pdot, qdot, rdot, xedot, yedot, hdot], outs
 
 

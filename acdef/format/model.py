@@ -57,6 +57,24 @@ class Geometry(Strict):
     source: SourceId
 
 
+class Point(Strict):
+    """A point in body axes (format 1.1), ft: x forward, y right, z down, from an origin the file
+    chooses (the same for every point of the file).  Structural stations grow aft: x = -(station - s0).
+    Instead of ``x``, ``x_pct_mac`` gives x in percent of cbar aft of the MAC leading edge
+    (x = -x_pct_mac/100 * cbar, the origin then being the MAC leading edge)."""
+
+    x: float | None = Field(None, description="Body x, ft, positive forward.")
+    x_pct_mac: float | None = Field(None, description="Percent of cbar aft of the MAC leading edge (25 = quarter chord).")
+    y: float = Field(0.0, description="Body y, ft, positive right.")
+    z: float = Field(0.0, description="Body z, ft, positive down.")
+
+    @model_validator(mode="after")
+    def _one_x(self) -> Point:
+        if (self.x is None) == (self.x_pct_mac is None):
+            raise ValueError("give exactly one of 'x' (ft) or 'x_pct_mac' (percent of cbar)")
+        return self
+
+
 class Mass(Strict):
     """Mass properties: weight [lb], inertias [slug ft^2], c.g. in fractions of cbar."""
 
@@ -68,12 +86,32 @@ class Mass(Strict):
     xcg: float = Field(description="Flight c.g. position, fraction of cbar.")
     xcg_ref: float = Field(description="Aerodynamic data reference c.g., fraction of cbar.")
     h_eng: float = Field(0.0, description="Engine angular momentum along +x body, slug ft^2/s.")
+    Ixy: float | None = Field(None, description="Product of inertia, integral of x*y dm, slug ft^2 (format 1.1).")
+    Iyz: float | None = Field(None, description="Product of inertia, integral of y*z dm, slug ft^2 (format 1.1).")
+    cg: Point | None = Field(None, description="Flight c.g., body axes (format 1.1; with aero_reference).")
+    aero_reference: Point | None = Field(
+        None, description="Point the aerodynamic moment coefficients are about, body axes (format 1.1; with cg).")
     source: SourceId
 
     @model_validator(mode="after")
     def _inertia(self) -> Mass:
         if self.Ix * self.Iz - self.Ixz**2 <= 0:
             raise ValueError("Ix*Iz - Ixz^2 must be positive (inertia matrix not positive definite)")
+        ixy, iyz = self.Ixy or 0.0, self.Iyz or 0.0
+        det = (self.Ix * (self.Iy * self.Iz - iyz**2) - ixy * (ixy * self.Iz + iyz * self.Ixz)
+               - self.Ixz * (ixy * iyz + self.Iy * self.Ixz))
+        if (ixy or iyz) and (self.Ix * self.Iy - ixy**2 <= 0 or det <= 0):
+            raise ValueError("the inertia tensor [[Ix, -Ixy, -Ixz], [-Ixy, Iy, -Iyz], [-Ixz, -Iyz, Iz]]"
+                             " must be positive definite")
+        return self
+
+    @model_validator(mode="after")
+    def _points(self) -> Mass:
+        if (self.cg is None) != (self.aero_reference is None):
+            raise ValueError("give both 'cg' and 'aero_reference', or neither")
+        if self.cg is not None and self.aero_reference is not None \
+                and (self.cg.x is None) != (self.aero_reference.x is None):
+            raise ValueError("give x of 'cg' and 'aero_reference' the same way (both 'x' or both 'x_pct_mac')")
         return self
 
 
