@@ -48,7 +48,8 @@ def mini(extra: str = "", version: str = "1.1", cm_cg_term: bool = True, mass_li
 
 
 def point(xyz: tuple[float, float, float]) -> str:
-    return "{x: %r, y: %r, z: %r}" % xyz
+    x, y, z = xyz
+    return f"{{x: {x!r}, y: {y!r}, z: {z!r}}}"
 
 
 FULL = f"Ixy: {IXY}, Iyz: {IYZ}, cg: {point(CG)}, aero_reference: {point(REF)}"
@@ -217,3 +218,30 @@ def test_bad_mass_is_a_located_error(tmp_path, extra, words):
     with pytest.raises(ModelError) as exc:
         build.load(write(tmp_path, mini(extra)))
     assert any(words in i.message and i.line == 7 for i in exc.value.issues), exc.value.issues
+
+
+def test_documented_mass_block_builds_trims_in_a_turn_and_flies(tmp_path):
+    """The mass block of docs/format.md ("Full inertia tensor and reference points") in MINI: a
+    3 deg/s coordinated turn trims (p, q, r non-zero, so w x J w with Ixy, Iyz acts)
+    with every rate derivative < 1e-8, and the trimmed aircraft stays trimmed for 2 s (psi turns 6 deg)."""
+    import re
+    from pathlib import Path
+
+    from acdef.dynamics.simulate import simulate
+    from acdef.dynamics.trim import trim
+
+    text = (Path(__file__).parent.parent / "docs" / "format.md").read_text()
+    block = re.search(r"### Full inertia tensor.*?```yaml\n(mass:\n.*?)```", text, re.S)
+    assert block is not None
+    t = mini(cm_cg_term=False).replace(MASS_V1 + ", source: test}", block.group(1).replace("poh", "test").rstrip())
+    plant = Plant(build.load(write(tmp_path, t)))
+    assert plant.built.aircraft.mass.Ixy == 12 and plant.built.aircraft.mass.cg is not None
+    res = trim(plant, vt=300.0, h=5000.0, turn_rate_deg=3.0)
+    assert res.converged, res.message
+    xdot = plant.deriv(res.x, res.u)
+    assert np.abs(xdot[6:9]).max() < 1e-8 and np.abs(res.x[6:9]).min() > 1e-4
+    t_s = np.arange(0.0, 2.0 + 1e-9, 0.01)
+    run = simulate(plant, res.x, t_s, np.tile(res.u, (len(t_s), 1)))
+    keep = [0, 1, 2, 3, 4, 6, 7, 8]  # psi turns at 3 deg/s
+    np.testing.assert_allclose(run.x[-1][keep], res.x[keep], rtol=1e-5, atol=1e-5)
+    assert run.x[-1][5] - res.x[5] == pytest.approx(np.radians(6.0), rel=1e-6)

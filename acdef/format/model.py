@@ -64,15 +64,10 @@ class Point(Strict):
     (x = -x_pct_mac/100 * cbar, the origin then being the MAC leading edge)."""
 
     x: float | None = Field(None, description="Body x, ft, positive forward.")
-    x_pct_mac: float | None = Field(None, description="Percent of cbar aft of the MAC leading edge (25 = quarter chord).")
+    x_pct_mac: float | None = Field(
+        None, description="Percent of cbar aft of the MAC leading edge (25 = quarter chord).")
     y: float = Field(0.0, description="Body y, ft, positive right.")
     z: float = Field(0.0, description="Body z, ft, positive down.")
-
-    @model_validator(mode="after")
-    def _one_x(self) -> Point:
-        if (self.x is None) == (self.x_pct_mac is None):
-            raise ValueError("give exactly one of 'x' (ft) or 'x_pct_mac' (percent of cbar)")
-        return self
 
 
 class Mass(Strict):
@@ -109,6 +104,9 @@ class Mass(Strict):
     def _points(self) -> Mass:
         if (self.cg is None) != (self.aero_reference is None):
             raise ValueError("give both 'cg' and 'aero_reference', or neither")
+        for name, pt in (("cg", self.cg), ("aero_reference", self.aero_reference)):
+            if pt is not None and (pt.x is None) == (pt.x_pct_mac is None):
+                raise ValueError(f"{name}: give exactly one of 'x' (ft) or 'x_pct_mac' (percent of cbar)")
         if self.cg is not None and self.aero_reference is not None \
                 and (self.cg.x is None) != (self.aero_reference.x is None):
             raise ValueError("give x of 'cg' and 'aero_reference' the same way (both 'x' or both 'x_pct_mac')")
