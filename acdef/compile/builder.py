@@ -19,6 +19,7 @@ from acdef.compile.checks import check_aircraft, check_polynomials, check_source
 from acdef.compile.record import Built, EngineRecord, Expression, Ref, StateInfo
 from acdef.compile.schema_issues import pydantic_issues
 from acdef.compile.scope import Builtins, Scope
+from acdef.compile.thrust import check_placement, placed, thrust_loads
 from acdef.errors import Issue, ModelError
 from acdef.format.model import RIGID_BODY_STATES, RIGID_BODY_UNITS, Aircraft, Engine, EngineRef
 from acdef.format.yamlio import Located, load_yaml
@@ -79,6 +80,7 @@ class Builder:
         ac, p = self.ac, self.prog
         check_aircraft(ac, self.doc, self.issues)
         eom.check_rate_names(ac, self.doc, self.issues)
+        check_placement(ac, self.doc, self.issues)
         # inputs and derived quantities (atmosphere, nondimensional rates, mass data)
         for st in self.states:
             self.builtins.bind(st.name, p.input(st.name), Ref("state", st.name))
@@ -94,6 +96,7 @@ class Builder:
         trim_exprs: dict[str, int] = {}
         state_dots: dict[str, int] = {}
         engines: list[EngineRecord] = []
+        installed: list[tuple[EngineRef, int]] = []
         for k, e in enumerate(ac.engines):
             res = self._engine(k, e)
             if res is None:
@@ -103,6 +106,7 @@ class Builder:
             p.outputs[f"thrust_{e.name}"] = thrust
             p.outputs[f"{e.name}.command"] = rec.command.node
             thrusts.append(thrust)
+            installed.append((e, thrust))
             state_dots[e.state] = rec.power_dot.node
             trim_exprs[e.state] = rec.command.node
             engines.append(rec)
@@ -131,7 +135,10 @@ class Builder:
         for n, i in body.items():
             p.outputs[n] = i
         p.outputs["thrust"] = total_thrust
-        xdot, outs = eom.equations_of_motion(p, self.derived, body, total_thrust, ac)
+        loads = thrust_loads(p, installed) if placed(ac) else None
+        if loads is not None:
+            p.outputs.update(loads.outputs())
+        xdot, outs = eom.equations_of_motion(p, self.derived, body, total_thrust, ac, loads)
         for st in self.states[12:]:
             xdot.append(state_dots[st.name])
         for st, i in zip(self.states, xdot):

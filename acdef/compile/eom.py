@@ -19,6 +19,7 @@ from acdef.ir import DEG, Kind, Node, Program
 from acdef.ir.rewrite import depends, non_affine, substitute, substituted
 
 if TYPE_CHECKING:
+    from acdef.compile.thrust import ThrustLoads
     from acdef.format.model import Aircraft, Engine
     from acdef.format.yamlio import Located
 
@@ -136,9 +137,13 @@ def inertia_constants(Ix: float, Iy: float, Iz: float, Ixz: float) -> list[float
             (Iz - Ix) / Iy, Ixz / Iy, 1.0 / Iy, ((Ix - Iy) * Ix + Ixz**2) / gam, Ix / gam]
 
 
-def equations_of_motion(p: Program, e: dict[str, int], c: dict[str, int], thrust: int, ac: Aircraft
-                        ) -> tuple[list[int], dict[str, int]]:
-    """Equations (1), (4)-(10): the 12 rigid-body derivatives and the derived outputs."""
+def equations_of_motion(p: Program, e: dict[str, int], c: dict[str, int], thrust: int, ac: Aircraft,
+                        loads: ThrustLoads | None = None) -> tuple[list[int], dict[str, int]]:
+    """Equations (1), (4)-(10): the 12 rigid-body derivatives and the derived outputs.
+
+    ``thrust`` (lb) acts along +x body through the c.g. unless ``loads`` (format 1.1 engine
+    placement, :mod:`acdef.compile.thrust`) gives the thrust force and moment about the c.g.
+    """
     m = ac.mass
     op, K = p.op, p.const
     def add(a: int, b: int) -> int:
@@ -158,9 +163,11 @@ def equations_of_motion(p: Program, e: dict[str, int], c: dict[str, int], thrust
     qS = mul(e["qbar"], e["S"])
     mass, g = e["mass"], e["g"]
     sth, cth, sph, cph = op("sin", th), op("cos", th), op("sin", phi), op("cos", phi)
-    fx = add(mul(qS, c["CX"]), thrust)
+    fx = add(mul(qS, c["CX"]), thrust if loads is None else loads.X)
     fy = mul(qS, c["CY"])
     fz = mul(qS, c["CZ"])
+    if loads is not None:
+        fy, fz = add(fy, loads.Y), add(fz, loads.Z)
     # (1)
     udot = add(sub(sub(mul(r, v), mul(q, w)), mul(g, sth)), div(fx, mass))
     vdot = add(add(sub(mul(pp, w), mul(r, u)), mul(g, mul(cth, sph))), div(fy, mass))
@@ -183,6 +190,10 @@ def equations_of_motion(p: Program, e: dict[str, int], c: dict[str, int], thrust
                mul(mul(qSc, c7), Cm))
     rdot = add(mul(add(sub(mul(c8, pp), mul(c2, r)), mul(c9, heng)), q),
                mul(qSb, add(mul(c4, Cl), mul(c9, Cn))))
+    if loads is not None:  # the thrust moments enter eq. (7) as the aerodynamic ones do
+        pdot = add(pdot, add(mul(c3, loads.L), mul(c4, loads.N)))
+        qdot = add(qdot, mul(c7, loads.M))
+        rdot = add(rdot, add(mul(c4, loads.L), mul(c9, loads.N)))
     # (8)
     qs_rc = add(mul(q, sph), mul(r, cph))
     phidot = add(pp, mul(op("tan", th), qs_rc))

@@ -177,6 +177,24 @@ class VariableDef(Strict):
 Variable = Expr | VariableDef
 
 
+class EnginePosition(Strict):
+    """Format 1.1: where an engine's thrust acts, ft from the c.g., body axes (x fwd, y right, z down)."""
+
+    x: float = Field(0.0, description="Thrust point ahead of the c.g., ft (body x, forward positive).")
+    y: float = Field(0.0, description="Thrust point right of the c.g., ft (body y, right wing positive).")
+    z: float = Field(0.0, description="Thrust point below the c.g., ft (body z, down positive): the"
+                                      " thrust-line offset of a thrust along +x.")
+
+
+class EngineOrientation(Strict):
+    """Format 1.1: direction of an engine's thrust line, deg, from +x body (JSBSim's pitch and yaw)."""
+
+    cant: float = Field(0.0, description="Thrust line tilted up from the body x-y plane, deg (positive: up"
+                                         "-thrust, a -z force component; negative: down-thrust).")
+    toe: float = Field(0.0, description="Thrust line turned toward +y (right), deg, after the cant: a +y"
+                                        " force component (toe-out of a right engine, toe-in of a left).")
+
+
 class EngineRef(Strict):
     """Include a reusable engine file, scaled.  Its state and thrust are named after ``name``."""
 
@@ -186,6 +204,10 @@ class EngineRef(Strict):
     throttle: Name = Field(description="Control driving this engine's throttle input.")
     state: Name = Field(description="Name of the power-level state this engine adds (e.g. 'power').")
     parameters: dict[Name, float] = Field({}, description="Override engine parameters.")
+    position: EnginePosition | None = Field(
+        None, description="Format 1.1: thrust point relative to the c.g., ft (default: at the c.g.).")
+    orientation: EngineOrientation | None = Field(
+        None, description="Format 1.1: thrust-line direction, deg (default: along +x body).")
     source: SourceId
 
 
