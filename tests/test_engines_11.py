@@ -20,6 +20,8 @@ import math
 import numpy as np
 import pytest
 from conftest import MINI, MINI_ENGINE
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from acdef.backends import backend
 from acdef.backends.cache import find_compiler
@@ -53,6 +55,17 @@ def twin(cant: float = 0.0, toe: float = 0.0, version: str = "1.1", ye: float = 
     return t.replace(ONE_ENGINE, eng)
 
 
+#: MINI_ENGINE in format 1.1 with rotating parts: H = sense * Ir * power (test-only numbers)
+SPIN_ENGINE = MINI_ENGINE.replace("format_version: 1\n", "format_version: 1.1\n").replace(
+    "values: {tmax: 15000}", "values: {tmax: 15000, Ir: 2.5, sense: 1}") + 'angular_momentum: "sense*Ir*power"\n'
+
+
+def spinning(text: str, left_sense: float = 1.0) -> str:
+    """A twin whose engines use SPIN_ENGINE (the left one turning with ``left_sense``), MINI's h_eng kept."""
+    t = text.replace("file: mini-engine.yaml", "file: spin-engine.yaml")
+    return t.replace("throttle: throttle_left,", f"throttle: throttle_left, parameters: {{sense: {left_sense}}},")
+
+
 def single(engine_extra: str, version: str = "1.1") -> str:
     """MINI with its one engine given ``engine_extra`` keywords (e.g. a position)."""
     t = MINI.replace("format_version: 1\n", f"format_version: {version}\n")
@@ -61,6 +74,7 @@ def single(engine_extra: str, version: str = "1.1") -> str:
 
 def write(tmp_path, text: str, name: str = "ac.yaml"):
     (tmp_path / "mini-engine.yaml").write_text(MINI_ENGINE)
+    (tmp_path / "spin-engine.yaml").write_text(SPIN_ENGINE)
     p = tmp_path / name
     p.write_text(text)
     return p
@@ -139,12 +153,12 @@ def test_body_rates_solve_eulers_equation_with_thrust_moments(tmp_path):
     x = state(plant, power_left=90.0, power_right=20.0)
     out = plant.evaluate(x, controls(plant, throttle_left=0.9, throttle_right=0.2, elevator=-2, rudder=4))
     Ix, Iy, Iz, Ixz, h_eng, S, b, cbar = 9496, 55814, 63100, 982, 160, 300, 30, 11.32
-    I = np.array([[Ix, 0, -Ixz], [0, Iy, 0], [-Ixz, 0, Iz]])
+    inertia = np.array([[Ix, 0, -Ixz], [0, Iy, 0], [-Ixz, 0, Iz]])
     w = np.array([0.1, -0.05, 0.2])
     qS = out["qbar"] * S
     m_total = np.array([qS * b * out["Cl"] + out["thrust.L"], qS * cbar * out["Cm"] + out["thrust.M"],
                         qS * b * out["Cn"] + out["thrust.N"]])
-    wdot = np.linalg.solve(I, m_total - np.cross(w, I @ w + [h_eng, 0, 0]))
+    wdot = np.linalg.solve(inertia, m_total - np.cross(w, inertia @ w + [h_eng, 0, 0]))
     np.testing.assert_allclose([out["xdot.p"], out["xdot.q"], out["xdot.r"]], wdot, rtol=1e-12)
     assert abs(out["thrust.N"]) > 1e4  # the asymmetric thrust is exercised
 
@@ -211,25 +225,112 @@ def test_unplaced_1_1_engines_pay_nothing(tmp_path, mini_yaml):
     assert "thrust.M" not in v11.evaluate(x, u)
 
 
-@pytest.mark.parametrize("kind", ["numpy", "c"])
-def test_back_ends_agree_on_placed_engines(tmp_path, kind, monkeypatch):
-    if kind == "c" and find_compiler() is None:
-        pytest.skip("no C compiler")
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
-    plant = Plant(build.load(write(tmp_path, twin(cant=2.0, toe=-1.5))))
+@pytest.fixture(scope="module")
+def placed_back_ends(tmp_path_factory):
+    """The placed, spinning, counter-rotating twin in the interpreter, generated NumPy and C."""
+    d = tmp_path_factory.mktemp("engines11")
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("XDG_CACHE_HOME", str(d / "cache"))
+        plant = Plant(build.load(write(d, spinning(twin(cant=2.0, toe=-1.5), left_sense=-1.0))))
+        kinds = ["numpy"] + (["c"] if find_compiler() is not None else [])
+        yield plant, [backend(plant, k) for k in kinds]
+
+
+COMPARED = ("thrust.X", "thrust.Y", "thrust.Z", "thrust.L", "thrust.M", "thrust.N", "gyro.L", "gyro.M",
+            "gyro.N", "left.angular_momentum")
+
+
+def test_back_ends_agree_on_placed_engines_in_batches(placed_back_ends):
+    plant, bes = placed_back_ends
     rng = np.random.default_rng(11)
     n = 200
-    x = np.zeros((n, plant.n))
-    x[:, 0] = rng.uniform(250, 900, n)
-    x[:, 1:3] = rng.uniform(-0.3, 0.3, (n, 2))
-    x[:, 3:6] = rng.uniform(-1.0, 1.0, (n, 3))
-    x[:, 6:9] = rng.uniform(-1.5, 1.5, (n, 3))
-    x[:, 11] = rng.uniform(0, 30000, n)
-    x[:, 12:14] = rng.uniform(0, 100, (n, 2))
+    lo = [250, -0.3, -0.3, -1, -1, -1, -1.5, -1.5, -1.5, -1e4, -1e4, 0, 0, 0, -20]
+    hi = [900, 0.3, 0.3, 1, 1, 1, 1.5, 1.5, 1.5, 1e4, 1e4, 30000, 100, 100, 20]
+    x = rng.uniform(lo, hi, (n, plant.n))
     u = rng.uniform(plant.u_min, plant.u_max, (n, plant.m))
-    ref = plant.deriv(x, u)
-    be = backend(plant, kind)
-    np.testing.assert_allclose(be.deriv(x, u), ref, rtol=1e-12, atol=1e-12)
-    got, want = be.outputs(x, u), plant.evaluate(x, u)
-    for k in ("thrust.X", "thrust.Y", "thrust.Z", "thrust.L", "thrust.M", "thrust.N"):
-        np.testing.assert_allclose(got[k], want[k], rtol=1e-12, atol=1e-9)
+    ref, want = plant.deriv(x, u), plant.evaluate(x, u)
+    for be in bes:
+        np.testing.assert_allclose(be.deriv(x, u), ref, rtol=1e-12, atol=1e-12)
+        got = be.outputs(x, u)
+        for k in COMPARED:
+            np.testing.assert_allclose(got[k], want[k], rtol=1e-12, atol=1e-9)
+
+
+def test_back_ends_agree_on_placed_engines_at_single_states(placed_back_ends):
+    plant, bes = placed_back_ends
+    fin = dict(allow_nan=False, allow_infinity=False)
+    lo = [5, -0.9, -0.8, -4, -1.5, -4, -3, -3, -3, -1e5, -1e5, -8000, -20, -20, -30]
+    hi = [2500, 1.6, 0.8, 4, 1.5, 4, 3, 3, 3, 1e5, 1e5, 60000, 130, 130, 30]
+    states = st.tuples(*[st.floats(a, b, **fin) for a, b in zip(lo, hi)])
+    ctrls = st.tuples(*[st.floats(a, b, **fin) for a, b in zip(plant.u_min, plant.u_max)])
+
+    @settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+    @given(states, ctrls)
+    def check(xs, us):
+        x, u = np.array(xs), np.array(us)
+        ref, want = plant.deriv(x, u), plant.evaluate(x, u)
+        for be in bes:
+            np.testing.assert_allclose(be.deriv(x, u), ref, rtol=1e-12, atol=1e-10)
+            got = be.outputs(x, u)
+            for k in COMPARED:
+                np.testing.assert_allclose(got[k], want[k], rtol=1e-12, atol=1e-9)
+    check()
+
+
+# -- each engine's own angular momentum (item 4b) ------------------------------------------------
+
+def test_each_engines_spin_enters_eulers_equation(tmp_path):
+    """I w' = M_aero + M_thrust - w x (I w + h_eng x_body + sum H_i d_i), H_i = sense_i * 2.5 * power_i
+    from each engine's own state (direct solve, numpy), counter-rotating engines, canted and toed."""
+    cant, toe = 3.0, 2.0
+    plant = Plant(build.load(write(tmp_path, spinning(twin(cant, toe), left_sense=-1.0))))
+    pl, pr = 90.0, 40.0
+    x = state(plant, power_left=pl, power_right=pr)
+    out = plant.evaluate(x, controls(plant, throttle_left=0.9, throttle_right=0.4, elevator=-2, rudder=4))
+    Ix, Iy, Iz, Ixz, h_eng, S, b, cbar = 9496, 55814, 63100, 982, 160, 300, 30, 11.32
+    inertia = np.array([[Ix, 0, -Ixz], [0, Iy, 0], [-Ixz, 0, Iz]])
+    w = np.array([0.1, -0.05, 0.2])
+    h = np.array([h_eng, 0.0, 0.0])
+    for sign, sense, power in ((-1, -1.0, pl), (1, 1.0, pr)):
+        c, t = math.radians(cant), math.radians(sign * toe)
+        h += sense * 2.5 * power * np.array([math.cos(c) * math.cos(t), math.cos(c) * math.sin(t), -math.sin(c)])
+    assert out["left.angular_momentum"] == -2.5 * pl and out["right.angular_momentum"] == 2.5 * pr
+    np.testing.assert_allclose([out["h_engines.x"], out["h_engines.y"], out["h_engines.z"]], h - [h_eng, 0, 0],
+                               rtol=1e-13)
+    qS = out["qbar"] * S
+    m_total = np.array([qS * b * out["Cl"] + out["thrust.L"], qS * cbar * out["Cm"] + out["thrust.M"],
+                        qS * b * out["Cn"] + out["thrust.N"]])
+    wdot = np.linalg.solve(inertia, m_total - np.cross(w, inertia @ w + h))
+    np.testing.assert_allclose([out["xdot.p"], out["xdot.q"], out["xdot.r"]], wdot, rtol=1e-12)
+    # the gyroscopic moment alone is -w x h (engines' part)
+    np.testing.assert_allclose([out["gyro.L"], out["gyro.M"], out["gyro.N"]],
+                               -np.cross(w, h - [h_eng, 0, 0]), rtol=1e-13)
+
+
+def test_counter_rotating_twins_at_equal_rpm_cancel(tmp_path):
+    plant = Plant(build.load(write(tmp_path, spinning(twin(cant=4.0), left_sense=-1.0))))
+    x = state(plant, power_left=75.0, power_right=75.0)
+    out = plant.evaluate(x, controls(plant, throttle_left=0.75, throttle_right=0.75))
+    assert (out["gyro.L"], out["gyro.M"], out["gyro.N"]) == (0.0, 0.0, 0.0)
+
+
+def test_an_engine_spin_equal_to_h_eng_reproduces_the_version_1_term(tmp_path, mini_yaml):
+    """One unplaced engine with H = 160 slug ft^2/s and h_eng = 0 gives eq. (7) with h_eng = 160."""
+    engine = SPIN_ENGINE.replace('"sense*Ir*power"', '"160"')
+    (tmp_path / "h-engine.yaml").write_text(engine)
+    t = single("").replace("h_eng: 160", "h_eng: 0").replace("file: mini-engine.yaml", "file: h-engine.yaml")
+    v11 = Plant(build.load(write(tmp_path, t)))
+    v1 = Plant(build.load(mini_yaml))
+    x, u = state(v1, power=40.0), controls(v1, throttle=0.4, elevator=3)
+    np.testing.assert_allclose(v11.deriv(x, u), v1.deriv(x, u), rtol=1e-14, atol=1e-15)
+
+
+def test_angular_momentum_needs_a_1_1_engine_file(tmp_path):
+    engine = MINI_ENGINE + 'angular_momentum: "2*power"\n'
+    p = write(tmp_path, single(""))
+    (tmp_path / "mini-engine.yaml").write_text(engine)
+    with pytest.raises(ModelError) as ei:
+        build.load(p)
+    (issue,) = ei.value.issues
+    assert issue.code == "needs_1_1" and issue.file.endswith("mini-engine.yaml")
+    assert issue.line == len(engine.splitlines()) and "angular_momentum" in issue.message

@@ -19,7 +19,7 @@ from acdef.compile.checks import check_aircraft, check_polynomials, check_source
 from acdef.compile.record import Built, EngineRecord, Expression, Ref, StateInfo
 from acdef.compile.schema_issues import pydantic_issues
 from acdef.compile.scope import Builtins, Scope
-from acdef.compile.thrust import check_placement, placed, thrust_loads
+from acdef.compile.thrust import Installed, check_placement, placed, thrust_loads
 from acdef.errors import Issue, ModelError
 from acdef.format.model import RIGID_BODY_STATES, RIGID_BODY_UNITS, Aircraft, Engine, EngineRef
 from acdef.format.yamlio import Located, load_yaml
@@ -96,17 +96,17 @@ class Builder:
         trim_exprs: dict[str, int] = {}
         state_dots: dict[str, int] = {}
         engines: list[EngineRecord] = []
-        installed: list[tuple[EngineRef, int]] = []
+        installed: list[Installed] = []
         for k, e in enumerate(ac.engines):
             res = self._engine(k, e)
             if res is None:
                 continue
-            rec, thrust = res
+            rec, thrust, spin = res
             self.builtins.bind(f"thrust_{e.name}", thrust)
             p.outputs[f"thrust_{e.name}"] = thrust
             p.outputs[f"{e.name}.command"] = rec.command.node
             thrusts.append(thrust)
-            installed.append((e, thrust))
+            installed.append(Installed(e, thrust, spin))
             state_dots[e.state] = rec.power_dot.node
             trim_exprs[e.state] = rec.command.node
             engines.append(rec)
@@ -135,9 +135,10 @@ class Builder:
         for n, i in body.items():
             p.outputs[n] = i
         p.outputs["thrust"] = total_thrust
-        loads = thrust_loads(p, installed) if placed(ac) else None
+        body_rates = (self.derived["p"], self.derived["q"], self.derived["r"])
+        loads = thrust_loads(p, installed, body_rates) if placed(ac, installed) else None
         if loads is not None:
-            p.outputs.update(loads.outputs())
+            p.outputs.update(loads.named)
         xdot, outs = eom.equations_of_motion(p, self.derived, body, total_thrust, ac, loads)
         for st in self.states[12:]:
             xdot.append(state_dots[st.name])
@@ -178,8 +179,9 @@ class Builder:
                     self.issues.append(i)
         return None
 
-    def _engine(self, k: int, e: EngineRef) -> tuple[EngineRecord, int] | None:
-        """The engine's record and its scaled thrust node (lb), or ``None`` (reported)."""
+    def _engine(self, k: int, e: EngineRef) -> tuple[EngineRecord, int, int | None] | None:
+        """The engine's record, its scaled thrust node (lb) and its angular momentum node
+        (slug ft^2/s; ``None`` if the file gives none), or ``None`` (reported)."""
         loaded = self._load_engine(k, e)
         if loaded is None:
             return None
@@ -209,6 +211,7 @@ class Builder:
         escope.bind_local("command", cmd.node, escope.prefix + "command")
         pdot = escope.expression(spec.power_dot, ("power_dot",))
         thrust = escope.expression(spec.thrust, ("thrust",))
+        spin = self._spin(spec, edoc, escope)
         for n in spec.variables:
             escope.named(n)
         if pdot is None or thrust is None:
@@ -216,8 +219,21 @@ class Builder:
         for n, i in escope.var_nodes.items():
             if i is not None:
                 p.outputs[f"{e.name}.{n}"] = i
+        if spin is not None:
+            p.outputs[f"{e.name}.angular_momentum"] = spin
         rec = EngineRecord(e, spec, path, escope.finish(), cmd, pdot, thrust)
-        return rec, p.op("mul", thrust.node, p.const(e.scale))
+        return rec, p.op("mul", thrust.node, p.const(e.scale)), spin
+
+    def _spin(self, spec: Engine, edoc: Located, escope: Scope) -> int | None:
+        """The engine file's ``angular_momentum`` node (format 1.1), slug ft^2/s, or ``None``."""
+        if spec.angular_momentum is None:
+            return None
+        if not eom.format_1_1(spec):
+            self.issues.append(edoc.issue("'angular_momentum' is a keyword of format 1.1: it needs"
+                                          " format_version: 1.1", ("angular_momentum",), "needs_1_1"))
+            return None
+        x = escope.expression(spec.angular_momentum, ("angular_momentum",))
+        return None if x is None else x.node
 
 
 def _compiled(exprs: dict[str, Expression | None]) -> dict[str, Expression]:

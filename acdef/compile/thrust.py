@@ -1,5 +1,6 @@
-"""Format 1.1: engine placement.  Each engine's thrust acts at a point and along a direction,
-so it makes forces along all three body axes and moments about the c.g.
+"""Format 1.1: engine placement and spin.  Each engine's thrust acts at a point and along a
+direction, so it makes forces along all three body axes and moments about the c.g.; each engine's
+rotating parts have their own angular momentum, which makes a gyroscopic moment.
 
 Body axes: x forward, y right, z down (ft).  An engine at ``r = (x, y, z)`` ft from the c.g. with
 thrust T (lb) along the unit vector ``d`` gives the force ``F = T d`` and the moment
@@ -7,6 +8,10 @@ thrust T (lb) along the unit vector ``d`` gives the force ``F = T d`` and the mo
 positive) and toe t (toward +y positive), ``d = (cos c cos t, cos c sin t, -sin c)``.
 So a thrust line a distance z below the c.g. pitches the nose up (M = T z) and the left engine
 of a twin alone (y < 0) yaws the nose right (N = -y T).
+
+An engine's angular momentum H (slug ft^2/s, right-handed about ``d``) is the vector ``h = H d``;
+the body's rates w = (p, q, r) turn it, which takes the moment ``-w x h`` (Euler's equation
+I w' = M - w x (I w + h), as eq. (7) does for the constant h_eng along +x).
 """
 
 from __future__ import annotations
@@ -25,11 +30,23 @@ if TYPE_CHECKING:
 
 #: the keywords of an engine include that need format 1.1
 PLACEMENT_KEYS = ("position", "orientation")
+AXES = ("X", "Y", "Z", "L", "M", "N")
+
+
+@dataclass(frozen=True)
+class Installed:
+    """One engine as the equations of motion see it: its include, its scaled thrust (lb) and its
+    angular momentum (slug ft^2/s, or ``None``) as IR nodes."""
+
+    ref: EngineRef
+    thrust: int
+    spin: int | None = None
 
 
 @dataclass(frozen=True)
 class ThrustLoads:
-    """Total thrust force (lb, body axes) and moment about the c.g. (ft lb: roll, pitch, yaw), as IR nodes."""
+    """What the engines add to eqs. (1) and (7): force (lb, body axes) and moment about the c.g.
+    (ft lb: roll, pitch, yaw; thrust and gyroscopic), as IR nodes, and the named outputs."""
 
     X: int
     Y: int
@@ -37,10 +54,7 @@ class ThrustLoads:
     L: int
     M: int
     N: int
-
-    def outputs(self) -> dict[str, int]:
-        """The named outputs ``thrust.X`` ... ``thrust.N``."""
-        return {f"thrust.{k}": getattr(self, k) for k in ("X", "Y", "Z", "L", "M", "N")}
+    named: dict[str, int]
 
 
 def check_placement(ac: Aircraft, doc: Located, issues: list[Issue]) -> None:
@@ -54,10 +68,11 @@ def check_placement(ac: Aircraft, doc: Located, issues: list[Issue]) -> None:
                                         " format_version: 1.1", ("engines", k, key), "needs_1_1"))
 
 
-def placed(ac: Aircraft) -> bool:
-    """Whether any engine of a 1.1 file has a position or orientation (else thrust acts along +x
-    through the c.g., as in version 1, and the equations of motion are the version-1 ones)."""
-    return format_1_1(ac) and any(getattr(e, k) is not None for e in ac.engines for k in PLACEMENT_KEYS)
+def placed(ac: Aircraft, engines: list[Installed]) -> bool:
+    """Whether any engine of a 1.1 file has a position, orientation or angular momentum (else
+    thrust acts along +x through the c.g., as in version 1, and the equations are the version-1 ones)."""
+    keyed = format_1_1(ac) and any(getattr(e, k) is not None for e in ac.engines for k in PLACEMENT_KEYS)
+    return keyed or any(i.spin is not None for i in engines)
 
 
 def direction(e: EngineRef) -> tuple[float, float, float]:
@@ -69,20 +84,37 @@ def direction(e: EngineRef) -> tuple[float, float, float]:
     return (math.cos(c) * math.cos(t), math.cos(c) * math.sin(t), -math.sin(c))
 
 
-def thrust_loads(p: Program, engines: list[tuple[EngineRef, int]]) -> ThrustLoads:
-    """Sum of every engine's force and moment about the c.g.; ``engines`` pairs each include with
-    its (scaled) thrust node, lb."""
-    comp: dict[str, list[int]] = {k: [] for k in ("X", "Y", "Z", "L", "M", "N")}
+def thrust_loads(p: Program, engines: list[Installed], rates: tuple[int, int, int]) -> ThrustLoads:
+    """Sum of every engine's force and moment about the c.g.; ``rates`` are the nodes of p, q, r (rad/s)."""
+    thr: dict[str, list[int]] = {k: [] for k in AXES}
+    ang: dict[str, list[int]] = {k: [] for k in ("x", "y", "z")}
 
-    def term(coef: float, t: int, key: str) -> None:
+    def term(acc: list[int], coef: float, t: int) -> None:
         if coef != 0.0:
-            comp[key].append(t if coef == 1.0 else p.op("mul", p.const(coef), t))
+            acc.append(t if coef == 1.0 else p.op("mul", p.const(coef), t))
 
-    for e, t in engines:
-        dx, dy, dz = direction(e)
-        pos = e.position
+    for e in engines:
+        d = direction(e.ref)
+        pos = e.ref.position
         x, y, z = (pos.x, pos.y, pos.z) if pos is not None else (0.0, 0.0, 0.0)
-        for key, coef in (("X", dx), ("Y", dy), ("Z", dz),
-                          ("L", y * dz - z * dy), ("M", z * dx - x * dz), ("N", x * dy - y * dx)):
-            term(coef, t, key)
-    return ThrustLoads(**{k: p.sum(*v) for k, v in comp.items()})
+        arms = (d[0], d[1], d[2], y * d[2] - z * d[1], z * d[0] - x * d[2], x * d[1] - y * d[0])
+        for key, coef in zip(AXES, arms):
+            term(thr[key], coef, e.thrust)
+        if e.spin is not None:
+            for key, coef in zip(("x", "y", "z"), d):
+                term(ang[key], coef, e.spin)
+    named = {f"thrust.{k}": p.sum(*v) for k, v in thr.items()}
+    total = [named[f"thrust.{k}"] for k in AXES]
+    if any(ang.values()):
+        h = [p.sum(*ang[k]) for k in ("x", "y", "z")]
+        pp, q, r = rates
+
+        def cross(a: int, b: int, c: int, d_: int) -> int:  # a b - c d
+            return p.op("sub", p.op("mul", a, b), p.op("mul", c, d_))
+
+        gyro = (cross(r, h[1], q, h[2]), cross(pp, h[2], r, h[0]), cross(q, h[0], pp, h[1]))  # -w x h
+        named.update({"gyro.L": gyro[0], "gyro.M": gyro[1], "gyro.N": gyro[2],
+                      "h_engines.x": h[0], "h_engines.y": h[1], "h_engines.z": h[2]})
+        total[3:] = [p.op("add", m, g) for m, g in zip(total[3:], gyro)]
+    X, Y, Z, L, M, N = total
+    return ThrustLoads(X, Y, Z, L, M, N, named)

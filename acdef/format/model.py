@@ -275,6 +275,9 @@ class Engine(Strict):
     command: Expr = Field(description="Commanded power level P_c(throttle), percent (throttle gearing).")
     power_dot: Expr = Field(description="dP_a/dt, percent/s (power-lag law).")
     thrust: Expr = Field(description="Thrust along +x body, lb, before the include's scale factor.")
+    angular_momentum: Expr | None = Field(
+        None, description="Format 1.1: angular momentum of the engine's rotating parts, slug ft^2/s, right-handed"
+                          " about its thrust line (positive: clockwise seen from behind), e.g. 'I_rotor*rpm*pi/30'.")
     power_units: str = "percent"
 
 
