@@ -85,6 +85,8 @@ def make_parser() -> argparse.ArgumentParser:
     trim_opts.add_argument("--free", help="comma-separated free states/controls (and 'gamma'); replaces the"
                                           " default set (alpha beta phi theta p q r and every control)")
     trim_opts.add_argument("--fix", help="name=value,... fixed states/controls (removed from the default free set)")
+    trim_opts.add_argument("--mode", choices=["spec", "zero-sideslip"], help="trim mode: spec (coordinated-turn"
+                           " constraint, beta free) or zero-sideslip (beta = 0, bank free); default: the file's")
     flight = [common, trim_opts]
 
     _command(sub, "trim", cmd_trim, "trim (Newton-Raphson, section III)", flight)

@@ -247,13 +247,13 @@ def num(v: Any) -> float | None:
 # -- trim options (trim, linearize, sim) -------------------------------------------------
 
 def run_trim(pl: Plant, args: argparse.Namespace) -> TrimResult:
-    """Trim at ``--vt --h --gamma --turn-rate`` with ``--free`` / ``--fix``.
+    """Trim at ``--vt --h --gamma --turn-rate`` with ``--free`` / ``--fix`` in ``--mode``.
 
     A :class:`~acdef.dynamics.trim.TrimError` propagates (``main`` reports it); the result
     may not have converged.
     """
     free, fix = trim_request(args)
-    return trim(pl, args.vt, args.h, args.gamma, args.turn_rate, free, fix)
+    return trim(pl, args.vt, args.h, args.gamma, args.turn_rate, free, fix, mode=getattr(args, "mode", None))
 
 
 def trim_request(args: argparse.Namespace) -> tuple[list[str] | None, dict[str, float]]:
@@ -271,12 +271,12 @@ def trim_obj(pl: Plant, res: TrimResult) -> dict[str, Any]:
             "control_names": pl.control_names, "residuals": res.residuals,
             "max_residual": max(abs(v) for v in res.residuals.values()), "free": res.free,
             "gamma_deg": math.degrees(res.gamma), "turn_rate_deg_s": math.degrees(res.turn_rate),
-            "at_limit": res.at_limit, "message": res.message}
+            "at_limit": res.at_limit, "mode": res.mode, "message": res.message}
 
 
 def trim_text(pl: Plant, res: TrimResult) -> str:
     """The text form of a trim result: message, states and controls with units, residuals."""
-    lines = [res.message, f"iterations: {res.iterations}", "x:"]
+    lines = [res.message, f"iterations: {res.iterations}", f"mode: {res.mode}", "x:"]
     for n, unit, v in zip(pl.state_names, pl.state_units, res.x):
         extra = f"   ({math.degrees(v):.6f} deg)" if unit in ("rad", "rad/s") else ""
         lines.append(f"  {n:<10} {v:.10g} {unit}{extra}")

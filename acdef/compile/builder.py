@@ -13,7 +13,7 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from acdef.compile import eom
+from acdef.compile import dynstates, eom
 from acdef.compile.catalog import model_roots
 from acdef.compile.checks import check_aircraft, check_polynomials, check_sources
 from acdef.compile.record import Built, EngineRecord, Expression, Ref, StateInfo
@@ -63,6 +63,7 @@ class Builder:
         eng_states = [StateInfo(e.state, "percent", f"power level of engine {e.name}") for e in ac.engines]
         decl = [StateInfo(s.name, s.units, s.description) for s in ac.states]
         self.states = [StateInfo(n, u) for n, u in zip(RIGID_BODY_STATES, RIGID_BODY_UNITS)] + eng_states + decl
+        self.states += dynstates.actuator_states(ac)  # format 1.1: after the declared states
         self.controls = list(ac.controls)
         self.overrides = overrides
         inputs = [s.name for s in self.states] + [c.name for c in self.controls] + list(overrides)
@@ -79,12 +80,15 @@ class Builder:
         ac, p = self.ac, self.prog
         check_aircraft(ac, self.doc, self.issues)
         eom.check_rate_names(ac, self.doc, self.issues)
+        dynstates.check(ac, self.doc, self.issues)
         # inputs and derived quantities (atmosphere, nondimensional rates, mass data)
         for st in self.states:
             self.builtins.bind(st.name, p.input(st.name), Ref("state", st.name))
-        for c in self.controls:
-            self.builtins.bind(c.name, p.input(c.name), Ref("control", c.name))
-            self.builtins.bind(c.symbol, p.input(c.name), Ref("control", c.name))
+        for c in self.controls:  # an actuated control is seen as its actuator's output (format 1.1)
+            seen, ref = (p.input(c.name), Ref("control", c.name)) if c.actuator is None else \
+                (p.input(f"{c.name}_pos"), Ref("state", f"{c.name}_pos"))
+            self.builtins.bind(c.name, seen, ref)
+            self.builtins.bind(c.symbol, seen, ref)
         over = {n: p.input(n) for n in self.overrides}
         self.builtins.update(eom.derived_quantities(p, self.derived, ac, over))
         self.builtins.update(over)
@@ -113,9 +117,13 @@ class Builder:
             coeffs[name] = scope.named(name)
         derivatives: dict[str, Expression | None] = {}
         trims: dict[str, Expression | None] = {}
+        for c in self.controls:
+            dots, holds = dynstates.actuator_nodes(p, c)
+            state_dots.update(dots)
+            trim_exprs.update(holds)
         for k, s in enumerate(ac.states):
             derivatives[s.name] = scope.expression(s.derivative, ("states", k, "derivative"))
-            if s.trim is not None:
+            if dynstates.state_trim(ac, s) == "rule":
                 trims[s.name] = scope.expression(s.trim, ("states", k, "trim"))
         extra_outputs = {n: scope.expression(t, ("outputs", n)) for n, t in ac.outputs.items()}
         for n in ac.variables:

@@ -26,6 +26,7 @@ import numpy as np
 import numpy.typing as npt
 
 from acdef.backends.interp import Interpreter
+from acdef.compile import dynstates
 from acdef.compile.eom import G0
 from acdef.dynamics import newton
 from acdef.dynamics.plant import Plant
@@ -39,6 +40,9 @@ EQUATIONS = ("vt_dot", "alpha_dot", "beta_dot", "p_dot", "q_dot", "r_dot", "rate
 RATES = (("p", State.P), ("q", State.Q), ("r", State.R))
 #: the name that frees or fixes the flight-path angle
 GAMMA = "gamma"
+#: trim modes (format 1.1 ``trim: mode:``, ``--mode``): the spec's (the coordinated-turn constraint,
+#: phi = 0 in straight flight, beta free) and zero sideslip (beta = 0, bank free, no turn constraint)
+MODES = ("spec", "zero-sideslip")
 
 
 # -- errors ------------------------------------------------------------------------------
@@ -64,9 +68,10 @@ class HeldNameError(TrimError):
     ``--free`` / ``--fix`` (the request) or ``trim.free`` / ``trim.fix`` (the model file).
     """
 
-    def __init__(self, name: str, how: Literal["free", "fixed"] = "free", source: str = "--free"):
+    def __init__(self, name: str, how: Literal["free", "fixed"] = "free", source: str = "--free",
+                 rule: str = "P_a = P_c"):
         hint = "; fix or free the control that sets it (e.g. the throttle) instead" if how == "fixed" else ""
-        super().__init__(f"{name} is held at its trim value (P_a = P_c) and cannot be {how}{hint}")
+        super().__init__(f"{name} is held at its trim value ({rule}) and cannot be {how}{hint}")
         self.name = name
         self.source = source
 
@@ -99,6 +104,7 @@ class TrimResult:
     turn_rate: float  # rad/s
     message: str = ""
     at_limit: list[str] = field(default_factory=list)
+    mode: str = "spec"
 
     def require_converged(self, context: str = "") -> TrimResult:
         """This result if it converged, else :class:`NotConvergedError` (``context`` prefixes the message)."""
@@ -160,12 +166,17 @@ class TrimProblem:
     psidot: float
     variables: list[Variable]
     held: list[str]  # states set by their trim rule
+    mode: str = "spec"  # one of MODES
     _held_eval: Interpreter | None = field(default=None, init=False, repr=False)
     _held_idx: list[int] = field(default_factory=list, init=False, repr=False)
     _rates: list[tuple[str, State]] = field(default_factory=list, init=False, repr=False)
+    _equilibrium: list[int] = field(default_factory=list, init=False, repr=False)
 
     def __post_init__(self) -> None:
         self._rates = [(n, s) for n, s in RATES if n in self.names]
+        # a free declared state with trim: equilibrium adds its derivative to the equations (format 1.1)
+        eq = set(equilibrium_states(self.plant))
+        self._equilibrium = [v.index for v in self.variables if v.kind == "x" and v.name in eq]
         if self.held:
             self._held_eval = Interpreter(self.plant.program, [f"trim.{n}" for n in self.held])
             self._held_idx = [self.plant.state_names.index(n) for n in self.held]
@@ -181,7 +192,9 @@ class TrimProblem:
 
     @property
     def equation_names(self) -> list[str]:
-        return list(EQUATIONS) + [f"{n}_kinematics" for n, _ in self.rates_free]
+        base = [e for e in EQUATIONS if not (e == "coordinated_turn" and self.mode == "zero-sideslip")]
+        return (base + [f"{n}_kinematics" for n, _ in self.rates_free]
+                + [f"{self.plant.state_names[i]}_dot" for i in self._equilibrium])
 
     def bounds(self) -> tuple[FloatArray, FloatArray]:
         """Control limits for free controls, unbounded otherwise."""
@@ -215,7 +228,7 @@ class TrimProblem:
         try:
             return self._equations(z)
         except (ZeroDivisionError, ValueError, OverflowError):
-            return np.full(len(EQUATIONS) + len(self.rates_free), np.nan)
+            return np.full(len(self.equation_names), np.nan)
 
     def _equations(self, z: FloatArray) -> FloatArray:
         x, u, g = self.assemble(z)
@@ -228,10 +241,13 @@ class TrimProblem:
         roc = math.tan(th) - (a * b + sg * math.sqrt(max(a * a - sg * sg + b * b, 0.0))) / (a * a - sg * sg)
         G = psidot * vt / G0
         turn = math.sin(ph) - G * math.cos(be) * (math.sin(al) * math.tan(th) + math.cos(al) * math.cos(ph))
-        eqs = [xd[State.VT], xd[State.ALPHA], xd[State.BETA], xd[State.P], xd[State.Q], xd[State.R], roc, turn]
+        eqs = [xd[State.VT], xd[State.ALPHA], xd[State.BETA], xd[State.P], xd[State.Q], xd[State.R], roc]
+        if self.mode != "zero-sideslip":
+            eqs.append(turn)
         kin = {State.P: x[State.P] + psidot * math.sin(th), State.Q: x[State.Q] - psidot * math.cos(th) * math.sin(ph),
                State.R: x[State.R] - psidot * math.cos(th) * math.cos(ph)}
         eqs += [kin[s] for _, s in self.rates_free]
+        eqs += [xd[i] for i in self._equilibrium]
         return np.array(eqs)
 
 
@@ -243,7 +259,32 @@ def _check_finite(vt: float, h: float, gamma_deg: float | None, turn_rate_deg: f
         raise TrimError(f"gamma must be strictly between -90 and 90 deg, got {gamma_deg:g}")
 
 
-def _free_names(plant: Plant, free: list[str] | None, fix_given: dict[str, float]) -> list[str]:
+def equilibrium_states(plant: Plant) -> list[str]:
+    """Declared states with ``trim: equilibrium`` (format 1.1): free by default, derivative = 0 an equation."""
+    ac = plant.built.aircraft
+    return [s.name for s in ac.states if dynstates.state_trim(ac, s) == "equilibrium"]
+
+
+def default_free(plant: Plant, mode: str = "spec") -> list[str]:
+    """The default free set: alpha beta phi theta p q r (beta not in mode zero-sideslip), every control
+    but configuration controls (``config: true``), and declared states with ``trim: equilibrium`` or ``free``."""
+    ac = plant.built.aircraft
+    names = [n for n in DEFAULT_FREE if not (n == "beta" and mode == "zero-sideslip")]
+    names += [c.name for c in plant.built.controls if not c.config]
+    return names + [s.name for s in ac.states if dynstates.state_trim(ac, s) in ("equilibrium", "free")]
+
+
+def _held_rule(plant: Plant, name: str) -> str:
+    """How a held state gets its trim value, for messages."""
+    if name in {e.state for e in plant.built.aircraft.engines}:
+        return "P_a = P_c"
+    if any(name in dynstates.actuator_names(c) for c in plant.built.controls):
+        return "actuator at equilibrium, output = command"
+    return "its trim: expression"
+
+
+def _free_names(plant: Plant, free: list[str] | None, fix_given: dict[str, float], mode: str = "spec"
+                ) -> list[str]:
     """The free names: the request's ``free`` if given, else the model's default free set less
     every name fixed by the model's ``trim.fix`` or by the request's ``fix_given``.
 
@@ -258,7 +299,7 @@ def _free_names(plant: Plant, free: list[str] | None, fix_given: dict[str, float
             both = sorted(file_free[k] for k in set(file_free) & set(file_fixed))
             if both:
                 raise ConflictError(f"trim in the model: {', '.join(both)} both in trim.free and trim.fix")
-        default = list(spec.free) if spec.free is not None else list(DEFAULT_FREE) + plant.control_names
+        default = list(spec.free) if spec.free is not None else default_free(plant, mode)
         # a name fixed by the model or on request leaves the default free set
         return [n for n in default if resolve(plant, n).name not in fixed and resolve(plant, n).name not in file_fixed]
     given = _canonical(plant, free, skip_unknown=True)
@@ -269,17 +310,20 @@ def _free_names(plant: Plant, free: list[str] | None, fix_given: dict[str, float
 
 
 def pose(plant: Plant, vt: float | None = None, h: float | None = None, gamma_deg: float | None = None,
-         turn_rate_deg: float | None = None, free: list[str] | None = None, fix: dict[str, float] | None = None
-         ) -> TrimProblem:
+         turn_rate_deg: float | None = None, free: list[str] | None = None, fix: dict[str, float] | None = None,
+         mode: str | None = None) -> TrimProblem:
     """The trim problem of :func:`trim` (same arguments), checked: a :class:`TrimError` for a mistake."""
     spec = plant.built.aircraft.trim
+    mode = mode or spec.mode or "spec"
+    if mode not in MODES:
+        raise TrimError(f"unknown trim mode '{mode}' (one of {', '.join(MODES)})")
     vt = spec.vt if vt is None else vt
     h = spec.h if h is None else h
     _check_finite(vt, h, gamma_deg, turn_rate_deg)
     gamma = math.radians(spec.gamma if gamma_deg is None else gamma_deg)
     psidot = math.radians(spec.turn_rate if turn_rate_deg is None else turn_rate_deg)
     fix_given = dict(fix or {})
-    free_names = _free_names(plant, free, fix_given)
+    free_names = _free_names(plant, free, fix_given, mode)
     # the file's fixed values, then the request's (which win, under whichever spelling)
     held = list(plant.built.trim_exprs)
     fixed: dict[Variable, float] = {}
@@ -287,7 +331,7 @@ def pose(plant: Plant, vt: float | None = None, h: float | None = None, gamma_de
         for n, val in source.items():
             var = resolve(plant, n)
             if var.kind == "x" and var.name in held:
-                raise HeldNameError(n, "fixed", where)
+                raise HeldNameError(n, "fixed", where, _held_rule(plant, var.name))
             fixed.pop(var, None)
             fixed[var] = val
     for var, val in fixed.items():
@@ -307,14 +351,17 @@ def pose(plant: Plant, vt: float | None = None, h: float | None = None, gamma_de
     for n in free_names:
         var = resolve(plant, n)
         if var.kind == "x" and var.name in held:
-            raise HeldNameError(n, "free", "--free" if free is not None else "trim.free in the model")
+            raise HeldNameError(n, "free", "--free" if free is not None else "trim.free in the model",
+                                _held_rule(plant, var.name))
+        if mode == "zero-sideslip" and var.kind == "x" and var.index == State.BETA:
+            raise TrimError("beta cannot be free in trim mode zero-sideslip (fix it to trim at another sideslip)")
         variables.append(var)
-    return TrimProblem(plant, x0, u0, gamma, psidot, variables, held)
+    return TrimProblem(plant, x0, u0, gamma, psidot, variables, held, mode)
 
 
 def trim(plant: Plant, vt: float | None = None, h: float | None = None, gamma_deg: float | None = None,
          turn_rate_deg: float | None = None, free: list[str] | None = None, fix: dict[str, float] | None = None,
-         tol: float = 1e-8, max_iter: int = 200) -> TrimResult:
+         tol: float = 1e-8, max_iter: int = 200, mode: str | None = None) -> TrimResult:
     """Trim ``plant`` at vt [ft/s], h [ft], flight-path angle [deg], turn rate [deg/s].
 
     ``free`` lists states/controls (and optionally ``gamma``) the solver may change
@@ -323,8 +370,9 @@ def trim(plant: Plant, vt: float | None = None, h: float | None = None, gamma_de
     else.  A request that cannot be posed raises a :class:`TrimError` (:class:`UnknownNameError`,
     :class:`HeldNameError`, :class:`ConflictError`, or a bad condition); a trim that does not
     converge is returned with ``converged`` false (see :meth:`TrimResult.require_converged`).
+    ``mode`` (default: the file's ``trim.mode``, else ``spec``) is one of :data:`MODES`.
     """
-    prob = pose(plant, vt, h, gamma_deg, turn_rate_deg, free, fix)
+    prob = pose(plant, vt, h, gamma_deg, turn_rate_deg, free, fix, mode)
     lo, hi = prob.bounds()
     sol = newton.solve(prob.residual, prob.start(), lo, hi, residual_tol=tol, step_tol=tol, max_iter=max_iter)
     x, u, g = prob.assemble(sol.z)
@@ -342,4 +390,4 @@ def trim(plant: Plant, vt: float | None = None, h: float | None = None, gamma_de
                    f" last max |step| = {np.max(np.abs(sol.step)):.3e}")
         if at_limit:
             msg += f"; at a control limit: {', '.join(at_limit)}"
-    return TrimResult(x, u, sol.converged, it, res, prob.names, g, prob.psidot, msg, at_limit)
+    return TrimResult(x, u, sol.converged, it, res, prob.names, g, prob.psidot, msg, at_limit, prob.mode)

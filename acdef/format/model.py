@@ -77,6 +77,29 @@ class Mass(Strict):
         return self
 
 
+class Actuator(Strict):
+    """Format 1.1: the dynamics between a control's command and the deflection the model sees.
+
+    Order 1: pos' = sat((u - pos) / time_constant).  Order 2: pos' = sat(rate),
+    rate' = natural_frequency^2 (u - pos) - 2 damping natural_frequency rate.  ``sat`` clips
+    to +-rate_limit (none when omitted); u is the command, already clipped to the control's limits.
+    """
+
+    order: Literal[1, 2] = Field(description="1: first-order lag; 2: second-order (natural frequency, damping).")
+    time_constant: float | None = Field(None, gt=0, description="Order 1: time constant, s.")
+    natural_frequency: float | None = Field(None, gt=0, description="Order 2: natural frequency, rad/s.")
+    damping: float | None = Field(None, gt=0, description="Order 2: damping ratio (nondimensional).")
+    rate_limit: float | None = Field(None, gt=0, description="Saturation of the deflection rate, control units/s.")
+
+    @model_validator(mode="after")
+    def _parameters(self) -> Actuator:
+        if self.order == 1 and (self.time_constant is None or self.natural_frequency or self.damping):
+            raise ValueError("a first-order actuator takes time_constant (and no natural_frequency or damping)")
+        if self.order == 2 and (self.natural_frequency is None or self.damping is None or self.time_constant):
+            raise ValueError("a second-order actuator takes natural_frequency and damping (and no time_constant)")
+        return self
+
+
 class Control(Strict):
     name: Name = Field(description="Long name, e.g. 'elevator'.")
     symbol: Name = Field(description="Short symbol used in expressions, e.g. 'de'.")
@@ -87,6 +110,10 @@ class Control(Strict):
     axis: Literal["lon", "lat"] | None = Field(
         None, description="Partition for linearize --lon/--lat (default: lat for aileron/rudder, else lon).")
     description: str = ""
+    actuator: Actuator | None = Field(
+        None, description="Format 1.1: actuator dynamics; adds the states <name>_pos (and <name>_rate for order 2).")
+    config: bool = Field(False, description="Format 1.1: a configuration control (flaps, gear, speedbrake): trim"
+                                            " holds it at trim_guess unless it is freed.")
     source: SourceId
 
     @property
@@ -108,7 +135,9 @@ class ExtraState(Strict):
     name: Name
     units: str
     derivative: Expr = Field(description="Time derivative, state units per s.")
-    trim: Expr | None = Field(None, description="Value the state is held at during trim (e.g. P_a = P_c).")
+    trim: Expr | None = Field(None, description="Value the state is held at during trim (e.g. P_a = P_c); in"
+                                                " format 1.1 also 'equilibrium' (a trim unknown whose"
+                                                " derivative is a trim equation), 'fixed' or 'free'.")
     initial: float = 0.0
     description: str = ""
 
@@ -211,6 +240,9 @@ class TrimSpec(Strict):
     free: list[str] | None = Field(None, description="Free states/controls (default: alpha beta phi theta p q r"
                                                      " and every control).")
     fix: dict[str, float] = Field({}, description="Fixed values for states/controls (state units).")
+    mode: Literal["spec", "zero-sideslip"] | None = Field(
+        None, description="Format 1.1: 'spec' (default: coordinated-turn constraint, beta free) or 'zero-sideslip'"
+                          " (beta = 0, bank free).")
 
 
 class Aircraft(Strict):
