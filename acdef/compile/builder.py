@@ -123,7 +123,7 @@ class Builder:
             trim_exprs.update(holds)
         for k, s in enumerate(ac.states):
             derivatives[s.name] = scope.expression(s.derivative, ("states", k, "derivative"))
-            if dynstates.state_trim(ac, s) == "rule":
+            if s.trim is not None and dynstates.state_trim(ac, s) == "rule":
                 trims[s.name] = scope.expression(s.trim, ("states", k, "trim"))
         extra_outputs = {n: scope.expression(t, ("outputs", n)) for n, t in ac.outputs.items()}
         for n in ac.variables:

@@ -33,7 +33,7 @@ def _defined(ac: Aircraft, name: str) -> bool:
     """Whether ``name`` is a name the aircraft defines (so that a version-1 ``trim: free`` stays an expression)."""
     return (name in ac.variables or name in ac.tables or name in ac.polynomials
             or any(name in b.values for b in ac.constants)
-            or any(name in (s.name,) for s in ac.states) or any(name in (c.name, c.symbol) for c in ac.controls))
+            or any(name == s.name for s in ac.states) or any(name in (c.name, c.symbol) for c in ac.controls))
 
 
 def state_trim(ac: Aircraft, s: ExtraState) -> StateTrim:
