@@ -113,6 +113,19 @@ coefficients:
 trim: {vt: 500, h: 10000}
 """
 
+# format 1.1 dynamics: actuators (order 2 rate-limited, order 1 rate-limited), a configuration control,
+# a declared state at trim equilibrium, the zero-sideslip trim mode
+SYNTHETIC_11 = (SYNTHETIC.replace("format_version: 1\n", "format_version: 1.1\n", 1)
+                .replace("units: deg, min: -25, max: 25, source: test}", "units: deg, min: -25, max: 25,"
+                         " actuator: {order: 2, natural_frequency: 25, damping: 0.6, rate_limit: 60}, source: test}")
+                .replace("units: deg, min: -20, max: 20, source: test}", "units: deg, min: -20, max: 20,"
+                         " actuator: {order: 1, time_constant: 0.05, rate_limit: 80}, source: test}")
+                .replace("states:\n", "  - {name: flap, symbol: df, units: deg, min: 0, max: 40, trim_guess: 10,"
+                         " config: true, source: test}\nstates:\n", 1)
+                .replace('trim: "de"}', "trim: equilibrium}")
+                .replace("- 5*qhat + 0.001*fl", "- 5*qhat - 0.004*df + 0.001*fl")
+                .replace("trim: {vt: 500, h: 10000}", "trim: {vt: 500, h: 10000, mode: zero-sideslip}"))
+
 
 def test_synthetic_model_touches_every_registry_op(synthetic_path):
     """So the agreement tests below exercise every op of acdef.ir.ops in every back end."""
@@ -137,10 +150,17 @@ def cache_home(tmp_path_factory):
 def synthetic_path(tmp_path_factory) -> Path:
     p = tmp_path_factory.mktemp("synthetic") / "synthetic.yaml"
     p.write_text(SYNTHETIC)
+    p.with_name("synthetic-11.yaml").write_text(SYNTHETIC_11)
     return p
 
 
-MODELS = build.bundled_names() + ["synthetic"]
+def _source(name: str, synthetic_path: Path) -> str | Path:
+    """The file of a model of MODELS (a bundled aircraft by name)."""
+    return {"synthetic": synthetic_path, "synthetic-1.1-dynamics": synthetic_path.with_name("synthetic-11.yaml")
+            }.get(name, name)
+
+
+MODELS = build.bundled_names() + ["synthetic", "synthetic-1.1-dynamics"]
 _models: dict[str, dict] = {}
 
 
@@ -148,7 +168,7 @@ _models: dict[str, dict] = {}
 def models(cache_home, synthetic_path):
     def get(name: str) -> dict:
         if name not in _models:
-            pl = Plant.load(synthetic_path if name == "synthetic" else name)
+            pl = Plant.load(_source(name, synthetic_path))
             if cg_cache.find_compiler() is None:
                 pytest.skip("no C compiler")
             _models[name] = {"plant": pl, "numpy": cg_cache.NumpyBackend(pl), "c": cg_cache.CBackend(pl),
@@ -250,7 +270,7 @@ def test_batches_agree(models, name):
     m = models(name)
     pl = m["plant"]
     x, u = _random_batch(pl, 3000, seed=3)
-    if name == "synthetic":  # keep the error-extrapolated axis (rudder) in range for the batch
+    if name.startswith("synthetic"):  # keep the error-extrapolated axis (rudder) in range for the batch
         u[:, 2] = np.clip(u[:, 2], -30, 30)
     _check_point(m, x, u)
     # a few rows one by one: the scalar interpreter against the batch back ends
@@ -377,7 +397,7 @@ def test_integrate_arguments(models):
 
 @pytest.mark.parametrize("name", MODELS)
 def test_generated_code_is_deterministic(name, synthetic_path, tmp_path):
-    src = synthetic_path if name == "synthetic" else name
+    src = _source(name, synthetic_path)
     a = generate_numpy(build.load(src)), generate_c(build.load(src))
     b = generate_numpy(build.load(src)), generate_c(build.load(src))
     assert a == b
@@ -390,7 +410,7 @@ def test_generated_code_is_deterministic(name, synthetic_path, tmp_path):
 
 @pytest.mark.parametrize("name", MODELS)
 def test_numpy_module_is_self_contained_and_readable(name, synthetic_path):
-    b = build.load(synthetic_path if name == "synthetic" else name)
+    b = build.load(_source(name, synthetic_path))
     src = generate_numpy(b)
     tree = ast.parse(src)
     imports = [n for n in ast.walk(tree) if isinstance(n, (ast.Import, ast.ImportFrom))]
@@ -415,7 +435,7 @@ def test_c_is_warning_free(cc, tmp_path, synthetic_path):
     if not shutil.which(cc):
         pytest.skip(f"{cc} not installed")
     for name in MODELS:
-        b = build.load(synthetic_path if name == "synthetic" else name)
+        b = build.load(_source(name, synthetic_path))
         files = write(b, "c", tmp_path)
         src = [f for f in files if f.suffix == ".c"][0]
         for std in ("-std=c99", "-std=c11"):
@@ -493,7 +513,7 @@ def test_c_under_address_and_undefined_sanitizers(tmp_path, synthetic_path):
     if probe.returncode != 0:
         pytest.skip("sanitizer runtime not available")
     for name in MODELS:
-        b = build.load(synthetic_path if name == "synthetic" else name)
+        b = build.load(_source(name, synthetic_path))
         files = write(b, "c", tmp_path / name)
         h = [f for f in files if f.suffix == ".h"][0]
         c = [f for f in files if f.suffix == ".c"][0]

@@ -41,8 +41,8 @@ def state_trim(ac: Aircraft, s: ExtraState) -> StateTrim:
     if s.trim is None:
         return "fixed"
     word = s.trim.strip()
-    if word in STATE_TRIM_WORDS and format_1_1(ac):
-        return word  # type: ignore[return-value]  # narrowed by the membership test
+    if word in STATE_TRIM_WORDS and (format_1_1(ac) or not _defined(ac, word)):
+        return word  # type: ignore[return-value]  # narrowed by the membership test (v1: reported by check)
     return "rule"
 
 

@@ -218,9 +218,14 @@ class TrimProblem:
             else:
                 g = float(val)
         if self._held_eval is not None:
-            vals = self._held_eval.run([float(val) for val in np.concatenate([x, u])])
-            for j, val in zip(self._held_idx, vals):
-                x[j] = val
+            # a rule may use another held state (a declared state's trim: "de" with an actuated de): repeat
+            # until the values stand, at most once per held state (an acyclic chain of rules is then resolved)
+            for _ in range(len(self._held_idx)):
+                vals = self._held_eval.run([float(val) for val in np.concatenate([x, u])])
+                if all(x[j] == val for j, val in zip(self._held_idx, vals)):
+                    break
+                for j, val in zip(self._held_idx, vals):
+                    x[j] = val
         return x, u, g
 
     def residual(self, z: FloatArray) -> FloatArray:
