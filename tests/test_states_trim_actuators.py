@@ -12,7 +12,7 @@ from conftest import MINI, MINI_ENGINE
 from acdef.cli.main import main
 from acdef.compile import build
 from acdef.dynamics.integrate import integrate
-from acdef.dynamics.linearize import linearize
+from acdef.dynamics.linearize import linearize, partitions
 from acdef.dynamics.plant import Plant
 from acdef.dynamics.states import State
 from acdef.dynamics.trim import HeldNameError, TrimError, trim
@@ -201,6 +201,20 @@ def test_linearized_first_order_actuator_pole(tmp_path):
     lm = linearize(pl, trim(pl).require_converged())
     i = col(pl, "elevator_pos")
     assert lm.A[i, i] == pytest.approx(-25.0, rel=1e-9) and lm.B[i, 1] == pytest.approx(25.0, rel=1e-9)
+
+
+def test_actuator_states_join_their_controls_partition(tmp_path):
+    p = model(tmp_path, actuator="{order: 1, time_constant: 0.04}")
+    p.write_text(p.read_text().replace("{name: aileron, symbol: da, units: deg, min: -20, max: 20,",
+                                       "{name: aileron, symbol: da, units: deg, min: -20, max: 20,"
+                                       " actuator: {order: 1, time_constant: 0.1},"))
+    pl = load(p)
+    parts = partitions(pl, linearize(pl, trim(pl).require_converged()))
+    assert "elevator_pos" in parts["lon"].states and "aileron_pos" in parts["lat"].states
+    lat = parts["lat"]
+    i, j = lat.states.index("aileron_pos"), lat.controls.index("aileron")
+    assert lat.B[i, j] == pytest.approx(10.0, rel=1e-9)  # 1/tau
+    assert lat.A[lat.states.index("p"), i] != 0.0  # the deflection rolls the aircraft
 
 
 def test_aerodynamics_see_the_actuator_output(tmp_path):

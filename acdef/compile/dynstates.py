@@ -67,12 +67,12 @@ def check(ac: Aircraft, doc: Located, issues: list[Issue]) -> None:
     """Located errors: a 1.1 keyword in a version-1 file, an actuator state whose name is taken."""
     v11 = format_1_1(ac)
     if not v11:
-        for k, c in enumerate(ac.controls):
-            for key in ("actuator", "config"):
-                if key in c.model_fields_set:
+        for k, c in enumerate(ac.controls):  # by value: a written-out default (actuator: null) is no use
+            for key, used in (("actuator", c.actuator is not None), ("config", c.config)):
+                if used:
                     issues.append(doc.issue(f"controls: '{key}' needs format_version: 1.1", ("controls", k, key),
                                             "needs_1_1"))
-        if "mode" in ac.trim.model_fields_set:
+        if ac.trim.mode is not None:
             issues.append(doc.issue("trim: 'mode' needs format_version: 1.1", ("trim", "mode"), "needs_1_1"))
         for k, s in enumerate(ac.states):
             if s.trim is not None and s.trim.strip() in STATE_TRIM_WORDS and not _defined(ac, s.trim.strip()):

@@ -12,6 +12,7 @@ from typing import Any, Protocol
 import numpy as np
 import numpy.typing as npt
 
+from acdef.compile import dynstates
 from acdef.dynamics.plant import Plant
 from acdef.dynamics.states import N_RIGID
 
@@ -123,9 +124,14 @@ def linearize(plant: System, x0: OperatingPoint | npt.ArrayLike, u0: npt.ArrayLi
 
 
 def partitions(plant: Plant, lm: LinearModel) -> dict[str, LinearModel]:
-    """Longitudinal (vt alpha theta q h + engine power) and lateral-directional (beta phi psi p r)."""
+    """Longitudinal (vt alpha theta q h + engine power, declared states, lon actuators) and
+    lateral-directional (beta phi psi p r + lat actuators)."""
     ctl = {c.name: c.partition for c in plant.built.controls}
+    # an actuator's states (format 1.1) go with their control; every other extra state is longitudinal
+    act = {n: c.partition for c in plant.built.controls for n in dynstates.actuator_names(c)}
     extra = plant.state_names[N_RIGID:]
-    lon = lm.part(list(LON_STATES) + extra, [c for c in lm.controls if ctl[c] == "lon"])
-    lat = lm.part(list(LAT_STATES), [c for c in lm.controls if ctl[c] == "lat"])
+    lon = lm.part(list(LON_STATES) + [s for s in extra if act.get(s, "lon") == "lon"],
+                  [c for c in lm.controls if ctl[c] == "lon"])
+    lat = lm.part(list(LAT_STATES) + [s for s in extra if act.get(s) == "lat"],
+                  [c for c in lm.controls if ctl[c] == "lat"])
     return {"lon": lon, "lat": lat}
