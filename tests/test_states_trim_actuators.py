@@ -195,6 +195,18 @@ def test_trim_with_actuator_at_equilibrium(tmp_path):
         trim(pl, fix={"elevator_pos": 1.0})
 
 
+def test_actuated_throttle_feeds_the_engine_rule(tmp_path):
+    """The engine's P_c = 100 throttle reads the throttle actuator's output, itself held at the command."""
+    p = model(tmp_path)
+    act = "trim_guess: 0.5, actuator: {order: 1, time_constant: 0.2},"
+    p.write_text(p.read_text().replace("trim_guess: 0.5,", act))
+    pl = load(p)
+    res = trim(pl)
+    assert res.converged and res.x[col(pl, "throttle_pos")] == res.u[0]
+    assert res.x[col(pl, "power")] == pytest.approx(100 * res.u[0], rel=1e-12)
+    np.testing.assert_allclose(res.u, trim(load(model(tmp_path, name="bare.yaml"))).u, atol=1e-9)
+
+
 def test_linearized_first_order_actuator_pole(tmp_path):
     """d(pos')/d(pos) = -1/tau and d(pos')/d(u) = 1/tau."""
     pl = load(model(tmp_path, actuator="{order: 1, time_constant: 0.04}"))
