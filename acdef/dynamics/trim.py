@@ -6,7 +6,10 @@ to the turn rate by the steady-turn kinematics (p = -psidot sin(theta), q = psid
 cos(theta) sin(phi), r = psidot cos(theta) cos(phi)), which makes the default problem
 square.  The flight-path angle may itself be free (a glide: the rate-of-climb equation
 then picks gamma).  States with a trim rule (engine power: P_a = P_c) are not variables:
-they are set from the other variables at every evaluation.  Convergence needs every
+they are set from the other variables at every evaluation (format 1.1: actuators too, pos = u).
+Format 1.1: a free declared state with ``trim: equilibrium`` adds the equation xdot = 0; mode
+``zero-sideslip`` holds beta = 0, frees phi and drops the coordinated-turn constraint (mode
+``spec``, the default, is the system above).  Convergence needs every
 |equation| and every |step| below ``tol`` (1e-8, as the spec).
 
 Note: the extracted spec text of the coordinated-turn constraint lost its leading
