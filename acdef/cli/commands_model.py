@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import difflib
 import json
 from pathlib import Path
 from typing import Any
@@ -10,9 +11,23 @@ from typing import Any
 import numpy as np
 import yaml
 
-from acdef.cli.options import aircraft_path, emit, err, jsonable, load_plant, num, out, sets, xu_from_args
+from acdef.cli.options import (
+    aircraft_path,
+    emit,
+    err,
+    jsonable,
+    load_built,
+    load_plant,
+    num,
+    out,
+    pairs,
+    sets,
+    xu_from_args,
+)
 from acdef.compile import build
-from acdef.errors import ModelError
+from acdef.compile.sets import settable
+from acdef.dynamics.plant import Plant
+from acdef.errors import ModelError, UsageError
 from acdef.format.yamlio import load_yaml
 from acdef.io.untrusted import UnsafeFile
 
@@ -32,6 +47,14 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 def cmd_info(args: argparse.Namespace) -> int:
     pl = load_plant(args)
+    if args.settable:
+        data = load_yaml(pl.path).data
+        if args.set:
+            build.apply_sets(data, sets(args.set))
+        rows = settable(data)
+        emit(args, [{"path": k, "value": v} for k, v in rows],
+             "\n".join(f"{k} = {v!r}" if isinstance(v, str) else f"{k} = {v}" for k, v in rows))
+        return 0
     ac = pl.built.aircraft
     info: dict[str, Any] = {
         "name": ac.meta.name, "description": ac.meta.description, "path": str(pl.path),
@@ -119,14 +142,48 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
+def _overrides(args: argparse.Namespace) -> tuple[tuple[str, ...], list[float], list[str]]:
+    """``--override name=value,...``: (built-ins that become inputs, their values, ``--set`` items for
+    the aircraft's own variables).  A name that is neither is a :class:`UsageError` with close matches."""
+    from acdef.compile import eom
+    from acdef.compile.sets import resolve
+
+    given = pairs(args.override, "--override")
+    if not given:
+        return (), [], []
+    data = load_yaml(build.resolve_path(aircraft_path(args.aircraft))).data
+    variables = data.get("variables") if isinstance(data, dict) else None
+    variables = variables if isinstance(variables, dict) else {}
+    names: list[str] = []
+    values: list[float] = []
+    sets_: list[str] = []
+    for n, v in given.items():
+        if n in eom.DERIVED:
+            names.append(n)
+            values.append(v)
+        elif n in variables:
+            path = f"variables.{n}.expr" if isinstance(variables[n], dict) else f"variables.{n}"
+            sets_.append(f"{resolve(data, path)}='{v!r}'")  # quoted: an expression is text
+        else:
+            have = sorted(set(eom.DERIVED) | set(variables))
+            close = difflib.get_close_matches(n, have, n=4)
+            raise UsageError(f"--override: '{n}' is no variable of the aircraft and no derived quantity"
+                             + (f"; close matches: {', '.join(close)}" if close else ""))
+    order = sorted(range(len(names)), key=lambda i: names[i])  # the builder takes them sorted
+    return tuple(names[i] for i in order), [values[i] for i in order], sets_
+
+
 def cmd_eval(args: argparse.Namespace) -> int:
-    pl = load_plant(args)
+    over_names, over_values, over_sets = _overrides(args)
+    if over_names or over_sets:
+        args.set = list(args.set) + over_sets
+    pl = Plant(load_built(args, over_names))
     x, u = xu_from_args(pl, args)
     for c, v in zip(pl.built.controls, u):
         if not (c.min <= v <= c.max):
             err(f"acdef: warning: {c.name} = {v:g} is outside its limits [{c.min:g}, {c.max:g}]"
                 " (eval does not saturate)")
-    out = pl.evaluate(x, u)
+    out = pl.evaluate_inputs(pl.inputs(x, u) + over_values) if over_names else pl.evaluate(x, u)
     xdot = [num(out[f"xdot.{s}"]) for s in pl.state_names]
     coeffs = {k: num(out[k]) for k in ("CX", "CY", "CZ", "Cl", "Cm", "Cn")}
     thrust = {"total": num(out["thrust"])} | {e.name: num(out[f"thrust_{e.name}"]) for e in

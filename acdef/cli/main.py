@@ -67,7 +67,8 @@ def make_parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     _command(sub, "list", cmd_list, "bundled aircraft", [common], aircraft=False)
-    _command(sub, "info", cmd_info, "states, controls, tables, engines, references", [common])
+    p = _command(sub, "info", cmd_info, "states, controls, tables, engines, references", [common])
+    p.add_argument("--settable", action="store_true", help="every path --set can reach, with its value")
     p = _command(sub, "validate", cmd_validate, "check files and run their check cases", [common], aircraft=False)
     p.add_argument("files", nargs="+", metavar="FILE")
 
@@ -76,6 +77,8 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--u", help="all controls, comma-separated, in control order")
     p.add_argument("--state", help="name=value,... (alpha_deg/beta_deg accepted); applied on top of --x")
     p.add_argument("--control", help="name=value,... (names or symbols); applied on top of --u")
+    p.add_argument("--override", metavar="NAME=VALUE,...",
+                   help="hold variables of the aircraft or derived quantities (qbar, mach, ...) at these values")
 
     trim_opts = _Parser(add_help=False)
     trim_opts.add_argument("--vt", type=positive, help="airspeed, ft/s (default: the file's trim condition)")

@@ -22,7 +22,7 @@ import yaml
 from acdef.compile import build
 from acdef.dynamics.plant import FloatArray, Plant
 from acdef.dynamics.trim import TrimResult, trim
-from acdef.errors import UsageError
+from acdef.errors import ModelError, UsageError
 from acdef.format.yamlio import safe_load as yaml_value
 from acdef.io.atomic import check_output_path, same_file_twice
 from acdef.io.limits import MAX_INT_DIGITS, MAX_NESTING
@@ -175,7 +175,8 @@ def integers(text: str | None, what: str, default: tuple[int, ...]) -> tuple[int
 # -- files ------------------------------------------------------------------------------------
 
 def aircraft_path(name: str) -> str:
-    """A bundled name as given; a path checked to be a readable regular file (not a FIFO, device,
+    """A bundled name as given (``f16.yaml`` that is no file here but a bundled name: that name,
+    said in one line on standard error); a path checked to be a readable regular file (not a FIFO, device,
     directory or oversized file) before the model loader opens it (:class:`UnsafeFile` if not).
 
     The loader (``acdef.format.yamlio``) opens the path itself, so this check runs first; see
@@ -183,6 +184,11 @@ def aircraft_path(name: str) -> str:
     """
     if "\x00" in name:
         check_file(name)  # refuses the NUL byte, showing it escaped
+    p = Path(name)
+    if (p.suffix in (".yaml", ".yml") and "/" not in name and not (p.exists() or p.is_symlink())
+            and p.stem in build.bundled_names()):
+        err(f"acdef: note: no file '{name}' here; using the bundled aircraft '{p.stem}'")
+        return p.stem
     path = build.resolve_path(name)
     if path.exists() or path.is_symlink():
         check_file(path)
@@ -216,9 +222,20 @@ def check_inputs(paths: Mapping[str, str | Path | None]) -> None:
                 raise UsageError(f"{opt}: {exc}") from None
 
 
+def load_built(args: argparse.Namespace, overrides: tuple[str, ...] = ()) -> build.Built:
+    """The aircraft named by ``args.aircraft`` with ``args.set`` applied; a ``--set`` path that names
+    nothing (or several things) is a :class:`UsageError` listing the close matches."""
+    try:
+        return build.load(aircraft_path(args.aircraft), sets(args.set), overrides)
+    except ModelError as exc:
+        if exc.issues and all(i.code == "bad_set" for i in exc.issues):
+            raise UsageError(exc.issues[0].message) from None
+        raise
+
+
 def load_plant(args: argparse.Namespace) -> Plant:
-    """The aircraft named by ``args.aircraft`` with ``args.set`` applied."""
-    return Plant(build.load(aircraft_path(args.aircraft), sets(args.set)))
+    """The aircraft named by ``args.aircraft`` with ``args.set`` applied (:func:`load_built`)."""
+    return Plant(load_built(args))
 
 
 def jsonable(o: object) -> Any:

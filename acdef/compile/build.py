@@ -25,7 +25,7 @@ from acdef.compile.engine_files import validate_engine_file
 from acdef.compile.record import Built, StateInfo
 from acdef.compile.recovery import semantic_despite_schema
 from acdef.compile.schema_issues import pydantic_issues
-from acdef.compile.sets import apply_sets
+from acdef.compile.sets import SetPathError, apply_sets
 from acdef.errors import Issue, ModelError
 from acdef.format.model import Aircraft
 from acdef.format.yamlio import load_yaml
@@ -44,8 +44,9 @@ def load(aircraft: str | Path, sets: dict[str, Any] | None = None, overrides: tu
         try:
             apply_sets(data, sets)
         except (KeyError, IndexError, TypeError) as exc:
-            raise ModelError([Issue(f"--set {exc.args[0] if exc.args else ''}: no such key in the model",
-                                    str(path), 0, 0, (), "bad_set")]) from None
+            why = str(exc) if isinstance(exc, SetPathError) else \
+                f"--set {exc.args[0] if exc.args else ''}: no such key in the model"
+            raise ModelError([Issue(why, str(path), 0, 0, (), "bad_set")]) from None
     if data.get("kind") == "engine":
         raise ModelError([doc.issue("this is an engine file; aircraft include it under 'engines'", ("kind",),
                                     "engine_file")])
