@@ -13,6 +13,9 @@ Commands:
   ir             print the expression IR program (one line per node, optionally with YAML places)
   import-daveml  DAVE-ML (AIAA S-119) DAVEfunc files -> acdef YAML
   export-daveml  acdef aircraft -> DAVE-ML 2.0 DAVEfunc
+  schema         the JSON Schema of the format (--path: where the installed one is)
+  new            write a starter aircraft NAME.yaml, every section present and commented
+  copy           copy an aircraft and its engine files and tables for editing
 
 Every command takes ``--json`` and ``--set path=value``.  Bad input gives one located
 line per problem and a non-zero exit: 2 for a bad option or a trim request that cannot be
@@ -30,6 +33,7 @@ from typing import NoReturn
 
 from acdef import __version__
 from acdef.backends.cache import CompileError
+from acdef.cli.commands_authoring import cmd_copy, cmd_new, cmd_schema
 from acdef.cli.commands_flight import cmd_linearize, cmd_sim, cmd_trim
 from acdef.cli.commands_interop import cmd_codegen, cmd_export_daveml, cmd_import_daveml
 from acdef.cli.commands_model import cmd_eval, cmd_info, cmd_ir, cmd_list, cmd_validate
@@ -135,6 +139,15 @@ def make_parser() -> argparse.ArgumentParser:
     p = _command(sub, "export-daveml", cmd_export_daveml, "acdef aircraft -> DAVE-ML 2.0 DAVEfunc", [common])
     p.add_argument("-o", "--output", required=True, metavar="FILE.dml", help="DAVE-ML file to write")
     p.add_argument("--dtd", metavar="DAVEfunc.dtd", help="validate the written file against this DTD")
+    p = _command(sub, "schema", cmd_schema, "the JSON Schema of the format", [common], aircraft=False)
+    p.add_argument("--path", action="store_true", help="print where the installed schema file is")
+    p.add_argument("--engine", action="store_true", help="the engine file's schema (default: aircraft)")
+    p = _command(sub, "new", cmd_new, "write a starter aircraft", [common], aircraft=False)
+    p.add_argument("name", metavar="NAME", help="aircraft name; writes NAME.yaml (or NAME if it ends in .yaml)")
+    p.add_argument("--force", action="store_true", help="overwrite an existing file")
+    p = _command(sub, "copy", cmd_copy, "copy an aircraft and its files for editing", [common])
+    p.add_argument("dest", metavar="DEST.yaml", help="aircraft file to write; its files go under DEST/ beside it")
+    p.add_argument("--force", action="store_true", help="overwrite existing files")
     return ap
 
 

@@ -1,0 +1,186 @@
+"""Commands that start a model: ``schema``, ``new``, ``copy``.
+
+``new`` and ``copy`` never overwrite an existing file unless ``--force``; what they write is
+written as a set (:func:`acdef.io.atomic.atomic_write_all`): all of it or none of it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from acdef.cli.options import aircraft_path, emit, out
+from acdef.cli.starter import starter_text
+from acdef.compile import build
+from acdef.data import SCHEMA_DIR
+from acdef.errors import UsageError
+from acdef.format.yamlio import load_yaml
+from acdef.io.atomic import atomic_write_all, check_output_path
+from acdef.io.untrusted import read_bytes
+
+SCHEMA_LINE = "# yaml-language-server: $schema="
+
+
+def schema_file(kind: str = "aircraft") -> Path:
+    """The installed JSON Schema of an aircraft (or engine) file."""
+    return SCHEMA_DIR / f"{kind}-v1.schema.json"
+
+
+def cmd_schema(args: argparse.Namespace) -> int:
+    """``--path``: where the installed schemas are; else the schema itself (JSON)."""
+    kind = "engine" if args.engine else "aircraft"
+    if args.path:
+        paths = {k: str(schema_file(k)) for k in ("aircraft", "engine")}
+        emit(args, paths, paths[kind])
+    else:
+        out(schema_file(kind).read_text(encoding="utf-8").rstrip("\n"))
+    return 0
+
+
+def _refuse_existing(paths: list[Path], force: bool) -> None:
+    """A :class:`UsageError` for the first path that cannot be written, or exists without ``--force``."""
+    for p in paths:
+        parent = next(d for d in p.absolute().parents if d.exists())  # the folders below are made
+        why = check_output_path(p) if parent == p.absolute().parent else \
+            (None if parent.is_dir() and os.access(parent, os.W_OK | os.X_OK) else f"cannot make folders in {parent}")
+        if why is not None:
+            raise UsageError(f"'{p}': {why}")
+        if not force and (p.exists() or p.is_symlink()):
+            raise UsageError(f"'{p}' exists; use --force to overwrite it")
+
+
+def _write_set(files: dict[Path, bytes]) -> None:
+    """Create the missing folders, then write every file or none (the folders made are removed again)."""
+    made: list[Path] = []
+    try:
+        for p in files:
+            missing = [d for d in reversed(p.parents) if not d.exists()]
+            for d in missing:
+                d.mkdir()
+                made.append(d)
+        atomic_write_all(files)
+    except BaseException:
+        for d in reversed(made):
+            try:
+                d.rmdir()
+            except OSError:
+                pass
+        raise
+
+
+def cmd_new(args: argparse.Namespace) -> int:
+    """Write a starter aircraft ``NAME.yaml`` that validates, trims and flies as written."""
+    target = Path(args.name if args.name.endswith((".yaml", ".yml")) else f"{args.name}.yaml")
+    if not target.stem:
+        raise UsageError(f"new: '{args.name}' is no file name")
+    _refuse_existing([target], args.force)
+    text = starter_text(target.stem, target.name, str(schema_file()))
+    _write_set({target: text.encode("utf-8")})
+    emit(args, {"file": str(target), "schema": str(schema_file())},
+         f"wrote {target}: a starter aircraft (placeholder numbers marked 'source: todo');"
+         f" try: acdef validate {target}")
+    return 0
+
+
+def _file_refs(data: Any, engines: bool) -> list[tuple[tuple[str | int, ...], str]]:
+    """(place in the YAML, relative path) of every file a model or engine file names: table CSVs
+    and (``engines``) engine includes."""
+    refs: list[tuple[tuple[str | int, ...], str]] = []
+    if not isinstance(data, dict):
+        return refs
+    tables = data.get("tables")
+    if isinstance(tables, dict):
+        refs += [(("tables", n, "file"), t["file"]) for n, t in tables.items()
+                 if isinstance(t, dict) and isinstance(t.get("file"), str)]
+    inc = data.get("engines") if engines else None
+    if isinstance(inc, list):
+        refs += [(("engines", k, "file"), e["file"]) for k, e in enumerate(inc)
+                 if isinstance(e, dict) and isinstance(e.get("file"), str)]
+    return refs
+
+
+def _scalar_spans(text: str, locs: set[tuple[str | int, ...]]) -> dict[tuple[str | int, ...], tuple[int, int, str]]:
+    """{place: (start, end, style)} of the scalar values at ``locs`` in YAML ``text``."""
+    spans: dict[tuple[str | int, ...], tuple[int, int, str]] = {}
+
+    def walk(node: yaml.Node, path: tuple[str | int, ...]) -> None:
+        if path in locs and isinstance(node, yaml.ScalarNode):
+            spans[path] = (node.start_mark.index, node.end_mark.index, node.style or "")
+        elif isinstance(node, yaml.MappingNode):
+            for k, v in node.value:
+                if isinstance(k, yaml.ScalarNode):
+                    walk(v, path + (k.value,))
+        elif isinstance(node, yaml.SequenceNode):
+            for i, v in enumerate(node.value):
+                walk(v, path + (i,))
+
+    root = yaml.compose(text, Loader=yaml.SafeLoader)
+    if root is not None:
+        walk(root, ())
+    return spans
+
+
+def _rewritten(text: str, new: dict[tuple[str | int, ...], str], schema: str) -> str:
+    """``text`` with the scalars at the places in ``new`` replaced (as double-quoted YAML when the
+    original was quoted or the new text needs it) and its ``$schema`` line pointing at ``schema``."""
+    spans = _scalar_spans(text, set(new))
+    for loc, (start, end, style) in sorted(spans.items(), key=lambda kv: -kv[1][0]):
+        value = new[loc]
+        plain = style == "" and yaml.safe_load(value) == value and not any(c in value for c in ",[]{}#")
+        text = text[:start] + (value if plain else json.dumps(value)) + text[end:]
+    lines = text.split("\n")
+    lines = [SCHEMA_LINE + schema if ln.startswith(SCHEMA_LINE) else ln for ln in lines]
+    return "\n".join(lines)
+
+
+def cmd_copy(args: argparse.Namespace) -> int:
+    """Copy an aircraft (bundled name or path) and every file it names, for editing.
+
+    ``DEST.yaml`` is written where asked; the engine files and tables go below the folder
+    ``DEST/`` beside it, keeping their layout relative to the source aircraft's folder, and the
+    aircraft's own file names are rewritten to point there.  The copy gives the same numbers.
+    """
+    src = build.resolve_path(aircraft_path(args.aircraft))
+    built = build.load(src)  # only a model that loads is copied
+    dest = Path(args.dest if args.dest.endswith((".yaml", ".yml")) else f"{args.dest}.yaml")
+    if not dest.stem:
+        raise UsageError(f"copy: '{args.dest}' is no file name")
+    base = src.absolute().parent
+    folder = dest.parent / dest.stem
+    files: dict[Path, bytes] = {}
+
+    def target(path: Path) -> Path:
+        rel = Path(os.path.relpath(path.absolute(), base))
+        if rel.parts and rel.parts[0] == "..":
+            raise UsageError(f"copy: '{path}' lies outside the aircraft's folder {base}; copy it by hand")
+        return folder / rel
+
+    engine_kind = {str(p.absolute()) for p in built.engine_files.values()}
+    text = read_bytes(src).decode("utf-8")
+    renamed: dict[tuple[str | int, ...], str] = {}
+    for loc, rel in _file_refs(load_yaml(src).data, engines=True):
+        renamed[loc] = (target(base / rel).relative_to(dest.parent)).as_posix()
+    files[dest] = _rewritten(text, renamed, str(schema_file())).encode("utf-8")
+    todo = [(base / rel) for _, rel in _file_refs(load_yaml(src).data, engines=True)]
+    while todo:
+        p = todo.pop()
+        t = target(p)
+        if t in files:
+            continue
+        raw = read_bytes(p)
+        if str(p.absolute()) in engine_kind:
+            files[t] = _rewritten(raw.decode("utf-8"), {}, str(schema_file("engine"))).encode("utf-8")
+            todo += [p.parent / rel for _, rel in _file_refs(load_yaml(p).data, engines=False)]
+        else:
+            files[t] = raw
+    _refuse_existing(list(files), args.force)
+    _write_set(files)
+    written = [str(p) for p in files]
+    emit(args, {"aircraft": built.aircraft.meta.name, "from": str(src), "files": written},
+         f"copied {src} -> {dest} (+ {len(files) - 1} file{'s' if len(files) != 2 else ''} under {folder}/)")
+    return 0
