@@ -106,7 +106,7 @@ def test_trajectory_panels_and_plots(tmp_path):
     panels = traj.panels()
     assert len(panels) == 8 and panels[0].label == "airspeed [ft/s]"
     np.testing.assert_array_equal(panels[1].lines[0][1], np.degrees(traj.x[:, 1]))
-    assert [n for n, _ in panels[-1].lines] == ["throttle", "power"]
+    assert [n for n, _ in panels[-1].lines] == ["throttle", "power / 100"]  # percent, beside a 0..1 throttle
     glider = _trajectory(12, ("elevator", "aileron")).panels()[-1]
     assert glider.lines == [] and glider.empty == "no engine"
     assert plot_bytes(traj)[:4] == b"\x89PNG"

@@ -7,6 +7,7 @@ written as a set (:func:`acdef.io.atomic.atomic_write_all`): all of it or none o
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 from pathlib import Path
@@ -66,10 +67,8 @@ def _write_set(files: dict[Path, bytes]) -> None:
         atomic_write_all(files)
     except BaseException:
         for d in reversed(made):
-            try:
+            with contextlib.suppress(OSError):  # not empty: something else wrote there
                 d.rmdir()
-            except OSError:
-                pass
         raise
 
 

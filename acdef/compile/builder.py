@@ -178,6 +178,9 @@ class Builder:
             return None
         spec, edoc, path = loaded.spec, loaded.doc, loaded.path
         self.engine_files[e.name] = path
+        for st in self.states:  # the power state in the engine file's declared units
+            if st.name == e.state:
+                st.units = spec.power_units
         unknown = set(e.parameters) - {n for b in spec.constants for n in b.values}
         for n in sorted(unknown):
             self.issues.append(self.doc.issue(f"engine {e.file} has no parameter '{n}'",

@@ -30,8 +30,8 @@ def settable(data: Any) -> list[tuple[str, Any]]:
     """Every settable scalar of a model's plain data as (dotted path, value), in file order.
 
     Numbers, booleans and expressions (strings under ``variables``, ``coefficients`` and
-    ``outputs``) are listed, not ``meta``, ``checks`` or descriptions; lists of numbers (table data) are not walked.  List items are named
-    by their ``name`` when they have one, else by index.
+    ``outputs``) are listed, not ``meta``, ``checks`` or descriptions; lists of numbers (table data)
+    are not walked.  List items are named by their ``name`` when they have one, else by index.
     """
     out: list[tuple[str, Any]] = []
     _walk(data, "", False, out)

@@ -48,6 +48,8 @@ class Trajectory:
     state_names: list[str]
     control_names: list[str]
     non_finite: NonFinite | None = None  # set when the run was cut short (see the module docstring)
+    state_units: list[str] | None = None  # as declared; None: percent for every state past the rigid body
+    engine_states: list[str] | None = None  # the engines' power states; None: every state past the rigid body
 
     def columns(self) -> tuple[list[str], FloatArray]:
         """CSV columns: time, the states, the controls, then the derived outputs."""
@@ -59,6 +61,7 @@ class Trajectory:
         """The usual response panels: airspeed, flow angles, attitudes, rates, altitude, nz, controls."""
         X, U, deg = self.x, self.u, np.degrees
         ctl = list(enumerate(self.control_names))
+        extra = range(N_RIGID, len(self.state_names))
         return [
             Panel("airspeed [ft/s]", [("vt", X[:, State.VT])]),
             Panel("flow angles [deg]", [("alpha", deg(X[:, State.ALPHA])), ("beta", deg(X[:, State.BETA]))]),
@@ -70,8 +73,22 @@ class Trajectory:
             Panel("normal load factor nz [g]", [("nz", self.outputs["nz"])]),
             Panel("surfaces [deg]", [(n, U[:, j]) for j, n in ctl if n != "throttle"]),
             Panel("throttle / power", [(n, U[:, j]) for j, n in ctl if n == "throttle"]
-                  + [(n, X[:, i] / 100) for i, n in enumerate(self.state_names) if i >= N_RIGID], "no engine"),
-        ]
+                  + [self._power_line(i) for i in extra if self._is_engine(i)], "no engine"),
+        ] + [Panel(f"{self.state_names[i]} [{self._unit(i)}]", [(self.state_names[i], X[:, i])])
+             for i in extra if not self._is_engine(i)]
+
+    def _unit(self, i: int) -> str:
+        return self.state_units[i] if self.state_units is not None else "percent"
+
+    def _is_engine(self, i: int) -> bool:
+        return self.engine_states is None or self.state_names[i] in self.engine_states
+
+    def _power_line(self, i: int) -> tuple[str, FloatArray]:
+        """An engine state beside the throttle (0..1): a power level in percent at 1/100, else as it is."""
+        n = self.state_names[i]
+        if self._unit(i) == "percent":
+            return f"{n} / 100", self.x[:, i] / 100
+        return f"{n} [{self._unit(i)}]", self.x[:, i]
 
 
 def simulate(plant: Plant, x0: npt.ArrayLike, t: FloatArray, U: npt.ArrayLike, method: str = "rk2",
@@ -97,7 +114,8 @@ def simulate(plant: Plant, x0: npt.ArrayLike, t: FloatArray, U: npt.ArrayLike, m
         t, X, U = t[:k], X[:k], U[:k]
     vals = plant.evaluate(X, U)
     outs = {k: np.broadcast_to(np.asarray(vals[k], dtype=float), t.shape).copy() for k in DERIVED_COLUMNS}
-    return Trajectory(t, X, U, outs, plant.state_names, plant.control_names, stop)
+    return Trajectory(t, X, U, outs, plant.state_names, plant.control_names, stop, list(plant.state_units),
+                      [e.state for e in plant.built.aircraft.engines])
 
 
 def _finite_only(f: Callable[[FloatArray, FloatArray], FloatArray]) -> Callable[[FloatArray, FloatArray], FloatArray]:

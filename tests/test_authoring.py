@@ -1,0 +1,225 @@
+"""Authoring help (issue #9 items 9-11): --set by short name, info --settable, eval --override,
+declared engine units, acdef schema/new/copy and the bundled-name fallback."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from conftest import MINI, MINI_ENGINE
+
+from acdef.cli.main import main
+from acdef.compile import build
+from acdef.compile.sets import SetPathError, apply_sets, settable
+from acdef.dynamics.checkcases import CheckEvaluator
+from acdef.dynamics.plant import Plant
+from acdef.dynamics.trim import trim
+from acdef.format.model import Aircraft
+
+BUNDLED = build.bundled_names()
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    o, e = capsys.readouterr()
+    assert "Traceback" not in e
+    return code, o, e
+
+
+def run_json(capsys, *argv):
+    code, o, e = run(capsys, *argv, "--json")
+    assert code == 0, e
+    return json.loads(o)
+
+
+# -- --set by name (item 9) --------------------------------------------------------------------
+
+def test_a_short_name_reaches_the_one_setting_it_ends():
+    data = {"mass": {"xcg": 0.3}, "constants": [{"values": {"CDo": 0.02}}, {"values": {"k": 1.0}}],
+            "controls": [{"name": "elevator", "max": 25}, {"name": "aileron", "max": 20}]}
+    apply_sets(data, {"CDo": 0.03, "aileron.max": 21, "k": 2.0, "xcg": 0.25})
+    assert data["constants"][0]["values"]["CDo"] == 0.03 and data["constants"][1]["values"]["k"] == 2.0
+    assert data["controls"][1]["max"] == 21 and data["mass"]["xcg"] == 0.25
+
+
+def test_an_exact_path_keeps_its_meaning():
+    # 'mass.h_eng' is a new key below the top level (allowed before short names existed): still a new key,
+    # not a short name for some other h_eng
+    data = {"mass": {"xcg": 0.3}, "other": {"h_eng": 1.0}}
+    apply_sets(data, {"mass.h_eng": 5.0})
+    assert data == {"mass": {"xcg": 0.3, "h_eng": 5.0}, "other": {"h_eng": 1.0}}
+
+
+def test_ambiguous_and_unknown_names_list_the_candidates():
+    data = {"controls": [{"name": "elevator", "max": 25}, {"name": "aileron", "max": 20}],
+            "constants": [{"values": {"CDo": 0.02}}]}
+    with pytest.raises(SetPathError, match="ambiguous: controls.elevator.max, controls.aileron.max"):
+        apply_sets(data, {"max": 1})
+    with pytest.raises(SetPathError, match="close matches: constants.0.values.CDo"):
+        apply_sets(data, {"CD0": 1})
+    assert data["controls"][0]["max"] == 25  # nothing was changed
+
+
+def test_cli_set_by_name_equals_the_full_path(capsys):
+    by_name = run_json(capsys, "eval", "f16", "--set", "CY_beta=-0.03", "--state", "beta_deg=4")
+    full = run_json(capsys, "eval", "f16", "--set", "constants.0.values.CY_beta=-0.03", "--state", "beta_deg=4")
+    plain = run_json(capsys, "eval", "f16", "--state", "beta_deg=4")
+    assert by_name == full and by_name["coefficients"]["CY"] != plain["coefficients"]["CY"]
+
+
+@pytest.mark.parametrize("name, says", [("xcg_x", "close matches: mass.xcg"), ("max", "ambiguous"),
+                                        ("nothing.deeper", "acdef info --settable")])
+def test_cli_bad_set_name_is_an_option_error(capsys, name, says):
+    code, _, e = run(capsys, "trim", "f16", "--set", f"{name}=1")
+    assert code == 2 and says in e and e.count("\n") == 1 and "0:0" not in e
+
+
+def test_info_settable_lists_paths_that_set_accepts(capsys):
+    rows = run_json(capsys, "info", "f16", "--settable")
+    paths = {r["path"]: r["value"] for r in rows}
+    assert paths["mass.xcg"] == 0.35 and paths["constants.0.values.CY_beta"] == -0.02
+    assert paths["controls.aileron.max"] == 21.5 and paths["trim.vt"] == 500.0
+    assert not any(p.startswith(("checks.", "meta.")) for p in paths)
+    data = yaml.safe_load((build.bundled_dir() / "f16.yaml").read_text())
+    assert [p for p, _ in settable(data)] == list(paths)
+    apply_sets(data, dict(paths))  # every listed path is accepted as written, and means itself
+    assert data == yaml.safe_load((build.bundled_dir() / "f16.yaml").read_text())
+    _, text, _ = run(capsys, "info", "f16", "--settable")
+    assert "mass.xcg = 0.35" in text.splitlines()
+
+
+# -- eval --override (item 9) --------------------------------------------------------------
+
+def test_eval_override_of_a_derived_quantity_matches_the_check_case_evaluator(capsys):
+    got = run_json(capsys, "eval", "f16", "--state", "vt=500,alpha_deg=5", "--control", "elevator=-2",
+                   "--override", "qbar=300")
+    ev = CheckEvaluator(build.load("f16"))
+    want = ev.point({"vt": 500, "alpha_deg": 5, "elevator": -2, "qbar": 300}).outputs
+    assert got["outputs"]["qbar"] == 300.0
+    names = Plant(build.load("f16")).state_names
+    assert got["xdot"] == [float(want[f"xdot.{n}"]) for n in names]
+
+
+def test_eval_override_of_an_aircraft_variable(capsys):
+    got = run_json(capsys, "eval", "f16", "--override", "CY_total=0.125")
+    assert got["coefficients"]["CY"] == 0.125
+
+
+def test_eval_override_of_an_unknown_name_is_an_option_error(capsys):
+    code, _, e = run(capsys, "eval", "f16", "--override", "qbr=1")
+    assert code == 2 and "close matches: qbar" in e
+
+
+# -- declared units (item 10) -----------------------------------------------------------------
+
+def test_an_engine_in_nd_is_shown_and_plotted_in_nd(tmp_path, capsys):
+    (tmp_path / "mini-engine.yaml").write_text(MINI_ENGINE.replace('command: "100*throttle"', 'command: "throttle"')
+                                               .replace("tmax*power/100", "tmax*power") + "power_units: nd\n")
+    (tmp_path / "mini.yaml").write_text(MINI)
+    ac = str(tmp_path / "mini.yaml")
+    info = run_json(capsys, "info", ac)
+    assert {s["name"]: s["units"] for s in info["states"]}["power"] == "nd"
+    _, text, _ = run(capsys, "trim", ac)
+    assert any(ln.split()[:1] == ["power"] and ln.split()[-1] == "nd" for ln in text.splitlines())
+    from acdef.dynamics.simulate import simulate
+
+    pl = Plant(build.load(ac))
+    res = trim(pl)
+    t = np.linspace(0, 1, 11)
+    traj = simulate(pl, res.x, t, np.tile(res.u, (11, 1)))
+    (power_panel,) = [p for p in traj.panels() if p.label == "throttle / power"]
+    lines = dict(power_panel.lines)
+    i = pl.state_names.index("power")
+    assert np.array_equal(lines["power [nd]"], traj.x[:, i]) and 0.1 < traj.x[0, i] < 1  # not at 1/100
+    lag = [p for p in traj.panels() if p.label == "lag [deg]"]  # a declared state has its own panel, in its units
+    assert len(lag) == 1 and np.array_equal(lag[0].lines[0][1], traj.x[:, pl.state_names.index("lag")])
+
+
+def test_a_percent_engine_is_still_plotted_at_1_100():
+    pl = Plant(build.load("f16"))
+    res = trim(pl)
+    from acdef.dynamics.simulate import simulate
+
+    traj = simulate(pl, res.x, np.linspace(0, 0.1, 3), np.tile(res.u, (3, 1)))
+    (power_panel,) = [p for p in traj.panels() if p.label == "throttle / power"]
+    assert np.array_equal(dict(power_panel.lines)["power / 100"], traj.x[:, 12] / 100)
+    assert pl.state_units[12] == "percent"
+
+
+# -- getting started (item 11) ------------------------------------------------------------------
+
+def test_schema_path_is_the_installed_schema(capsys):
+    _, o, _ = run(capsys, "schema", "--path")
+    p = Path(o.strip())
+    assert p.is_file() and json.loads(p.read_text())["title"] == "Aircraft"
+    paths = run_json(capsys, "schema", "--path")
+    assert Path(paths["engine"]).is_file()
+    _, o, _ = run(capsys, "schema", "--engine")
+    assert json.loads(o) == json.loads(Path(paths["engine"]).read_text())
+
+
+def test_new_writes_a_starter_that_validates_trims_and_flies(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert run(capsys, "new", "glider")[0] == 0
+    f = tmp_path / "glider.yaml"
+    text = f.read_text()
+    first = text.splitlines()[0]
+    assert first.startswith("# yaml-language-server: $schema=") and Path(first.split("=", 1)[1]).is_file()
+    data = yaml.safe_load(text)
+    assert set(data) == set(Aircraft.model_fields) - {"kind"}  # every section is present
+    for section in ("states", "breakpoints", "tables", "engines", "checks", "outputs"):
+        assert f"\n{section}:" in text and any(ln.lstrip().startswith("# ") for ln in
+                                               text.split(f"\n{section}:")[1].splitlines()[1:3])
+    assert run(capsys, "validate", "glider.yaml")[0] == 0
+    res = run_json(capsys, "trim", "glider.yaml")
+    assert res["converged"] and res["gamma_deg"] < 0  # no engine: a steady glide
+    assert run(capsys, "sim", "glider.yaml", "--doublet", "elevator", "--plot", "")[0] == 0
+
+
+def test_new_and_copy_never_clobber_without_force(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "a.yaml").write_text("mine\n")
+    code, _, e = run(capsys, "new", "a")
+    assert code == 2 and "exists; use --force" in e and (tmp_path / "a.yaml").read_text() == "mine\n"
+    assert run(capsys, "new", "a", "--force")[0] == 0 and "format_version" in (tmp_path / "a.yaml").read_text()
+    # one existing file among those a copy writes: nothing is written
+    (tmp_path / "c" / "tables" / "hl20").mkdir(parents=True)
+    (tmp_path / "c" / "tables" / "hl20" / "cn0.csv").write_text("mine\n")
+    code, _, e = run(capsys, "copy", "hl20", "c.yaml")
+    assert code == 2 and "cn0.csv' exists" in e and not (tmp_path / "c.yaml").exists()
+    assert run(capsys, "copy", "hl20", "c.yaml", "--force")[0] == 0
+    assert (tmp_path / "c" / "tables" / "hl20" / "cn0.csv").read_text() != "mine\n"
+
+
+@pytest.mark.parametrize("name", BUNDLED)
+def test_copy_of_a_bundled_aircraft_validates_and_gives_the_same_numbers(tmp_path, monkeypatch, capsys, name):
+    monkeypatch.chdir(tmp_path)
+    assert run(capsys, "copy", name, f"my-{name}.yaml")[0] == 0
+    copy = tmp_path / f"my-{name}.yaml"
+    assert run(capsys, "validate", str(copy))[0] == 0
+    a, b = Plant(build.load(name)), Plant(build.load(copy))
+    assert b.path == copy and not any(str(build.bundled_dir()) in str(p) for p in b.built.engine_files.values())
+    x, u = a.default_x(), a.default_u()
+    x[0], x[1], x[2] = 400.0, 0.1, 0.05
+    assert np.array_equal(a.deriv(x, u), b.deriv(x, u))
+    ta, tb = trim(a), trim(b)
+    assert ta.converged and np.array_equal(ta.x, tb.x) and np.array_equal(ta.u, tb.u)
+
+
+def test_copy_into_another_folder_and_a_refused_source(tmp_path, capsys):
+    dest = tmp_path / "deep" / "er" / "x.yaml"
+    assert run(capsys, "copy", "f16", str(dest))[0] == 0
+    assert (tmp_path / "deep" / "er" / "x" / "engines" / "f16-engine.yaml").is_file()
+    assert run(capsys, "validate", str(dest))[0] == 0
+    code, _, e = run(capsys, "copy", "nosuch", str(tmp_path / "y.yaml"))
+    assert code == 1 and "no bundled aircraft 'nosuch'" in e
+
+
+def test_a_missing_file_with_a_bundled_name_uses_the_bundled_aircraft(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    code, o, e = run(capsys, "trim", "f16.yaml", "--json")
+    assert code == 0 and e.strip() == "acdef: note: no file 'f16.yaml' here; using the bundled aircraft 'f16'"
+    assert json.loads(o) == run_json(capsys, "trim", "f16")
+    code, _, e = run(capsys, "trim", "nosuch.yaml")
+    assert code == 1 and "note" not in e
