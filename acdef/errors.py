@@ -22,11 +22,13 @@ class Issue:
     col: int = 0
     loc: Loc = ()
     code: str = "invalid"
+    context: str = ""  # lines shown under the message, e.g. an expression with a caret under a token
 
     def __str__(self) -> str:
         where = ".".join(str(p) for p in self.loc)
         tail = f" [{self.code}" + (f" at {where}" if where else "") + "]"
-        return f"{self.file}:{self.line}:{self.col}: {self.message}{tail}"
+        below = f"\n{self.context}" if self.context else ""
+        return f"{self.file}:{self.line}:{self.col}: {self.message}{tail}{below}"
 
 
 @dataclass

@@ -15,6 +15,7 @@ from acdef.compile.sets import SetPathError, apply_sets, settable
 from acdef.dynamics.checkcases import CheckEvaluator
 from acdef.dynamics.plant import Plant
 from acdef.dynamics.trim import trim
+from acdef.errors import ModelError
 from acdef.format.model import Aircraft
 
 BUNDLED = build.bundled_names()
@@ -223,3 +224,89 @@ def test_a_missing_file_with_a_bundled_name_uses_the_bundled_aircraft(tmp_path, 
     assert json.loads(o) == run_json(capsys, "trim", "f16")
     code, _, e = run(capsys, "trim", "nosuch.yaml")
     assert code == 1 and "note" not in e
+
+
+# -- errors (item 8) ----------------------------------------------------------------------------
+
+def _mini(tmp_path, old, new):
+    (tmp_path / "mini-engine.yaml").write_text(MINI_ENGINE)
+    assert old in MINI
+    p = tmp_path / "m.yaml"
+    p.write_text(MINI.replace(old, new))
+    return p
+
+
+def _issues(path):
+    with pytest.raises(ModelError) as e:
+        build.load(path)
+    return e.value.issues
+
+
+CL_LINE = '  CL: "-CZa(alpha_deg)"\n'
+
+
+@pytest.mark.parametrize("block", [">", "|", ">-", "|+"])
+def test_a_block_scalar_expression_is_one_expression(tmp_path, block):
+    # the same expression on three lines, in every block style, means what it means on one line
+    p = _mini(tmp_path, CL_LINE, f"  CL: {block}\n    -CZa(alpha_deg)\n      + 0.0*qhat\n    - 0.0\n")
+    a = Plant(build.load(p))
+    (tmp_path / "one.yaml").write_text(MINI.replace(CL_LINE, '  CL: "-CZa(alpha_deg) + 0.0*qhat - 0.0"\n'))
+    b = Plant(build.load(tmp_path / "one.yaml"))
+    x = a.default_x()
+    x[0], x[1] = 400.0, 0.1
+    assert np.array_equal(a.deriv(x, a.default_u()), b.deriv(x, b.default_u()))
+
+
+@pytest.mark.parametrize("block", [">", "|"])
+def test_a_syntax_error_in_a_block_scalar_points_inside_it_with_a_caret(tmp_path, capsys, block):
+    p = _mini(tmp_path, CL_LINE, f"  CL: {block}\n    -CZa(alpha_deg)\n      + 0.5 *\n    * 2\n")
+    text = p.read_text().splitlines()
+    (i,) = _issues(p)
+    assert i.code == "syntax" and text[i.line - 1][i.col - 1] == "*" and text[i.line - 1].strip() == "* 2"
+    assert i.context.splitlines() == ["    -CZa(alpha_deg)   + 0.5 * * 2", "                              ^"]
+    code, _, e = run(capsys, "validate", str(p))
+    lines = e.splitlines()
+    assert code == 1 and lines[0].startswith(f"{p}:{i.line}:{i.col}: syntax error in expression")
+    assert lines[1:3] == i.context.splitlines() and lines[3] == f"{p}: 1 error"  # once, counted once
+    code, _, e = run(capsys, "trim", str(p))
+    assert code == 1 and e.count("syntax error") == 1
+
+
+def test_the_caret_is_under_the_token_in_a_one_line_expression(tmp_path):
+    p = _mini(tmp_path, CL_LINE, '  CL: "-CZa(alpha_deg) + (2 * )"\n')
+    (i,) = _issues(p)
+    line = p.read_text().splitlines()[i.line - 1]
+    assert line[i.col - 1] == ")"
+    shown, mark = i.context.splitlines()
+    assert shown.strip() == "-CZa(alpha_deg) + (2 * )" and shown[len(mark) - 1] == ")" and mark.endswith("^")
+    assert str(i).splitlines()[1:] == i.context.splitlines()
+
+
+def test_a_long_expression_shows_a_window_around_the_caret(tmp_path):
+    long = " + ".join(f"{k}*alpha" for k in range(60))
+    p = _mini(tmp_path, CL_LINE, f'  CL: "{long} + * 1"\n')
+    (i,) = _issues(p)
+    shown, mark = i.context.splitlines()
+    assert shown.startswith("    ...") and len(shown) < 120 and shown[len(mark) - 1] == "*"
+
+
+def test_a_comment_does_not_swallow_the_next_line(tmp_path):
+    # a '#' ends the expression's line in Python; joining the lines must not hide the rest
+    p = _mini(tmp_path, CL_LINE, '  CL: |\n    -CZa(alpha_deg)  # lift\n    + 1\n')
+    (i,) = _issues(p)
+    assert i.code == "syntax"
+
+
+def test_an_unknown_name_used_in_many_places_is_one_error(tmp_path, capsys):
+    outs = "".join(f'  o{k}: "CLmax_typo*{k}"\n' for k in range(9))
+    p = _mini(tmp_path, '  thrust_lb: "thrust"\n', '  thrust_lb: "thrust"\n' + outs)
+    (i,) = _issues(p)
+    assert i.code == "unknown_name" and "'CLmax_typo'" in i.message
+    assert "also used at line" in i.message and "and 4 more" in i.message and i.loc == ("outputs", "o0")
+    code, _, e = run(capsys, "validate", str(p))
+    assert code == 1 and e.splitlines()[-1].endswith(": 1 error")
+
+
+def test_different_unknown_names_are_different_errors(tmp_path):
+    p = _mini(tmp_path, '  thrust_lb: "thrust"\n', '  thrust_lb: "thrust"\n  o1: "aa + 1"\n  o2: "bb + 1"\n')
+    assert sorted(i.message.split("'")[1] for i in _issues(p)) == ["aa", "bb"]

@@ -58,9 +58,20 @@ class Resolver:
 _DEPTH = 20000
 
 
+def one_line(text: str) -> str:
+    """``text`` as one line, each character where it was: a line break (as a YAML ``|`` or ``>``
+    block scalar keeps them) reads as a space, a backslash continuation as two spaces.  A break
+    after a ``#`` comment stays, so the comment cannot swallow the next line."""
+    if "\n" not in text:
+        return text
+    lines = text.replace("\\\n", "  ").split("\n")
+    return "".join(ln + ("\n" if "#" in ln else " ") for ln in lines[:-1]) + lines[-1]
+
+
 def parse(text: str) -> ast.expr:
+    """The expression ``text`` (one expression, over as many lines as it is written on: :func:`one_line`)."""
     try:
-        tree = ast.parse(text.strip(), mode="eval")
+        tree = ast.parse(one_line(text).strip(), mode="eval")
     except SyntaxError as exc:
         if "integer string conversion" in str(exc.msg):  # Python's own 4300-digit limit
             m = re.search(rf"\d{{{MAX_INT_DIGITS + 1},}}", text.strip())

@@ -10,7 +10,8 @@ from typing import Any
 from pydantic import ValidationError
 
 from acdef.compile.builder import Builder
-from acdef.compile.expr import ExprError, parse
+from acdef.compile.expr import ExprError, one_line, parse
+from acdef.compile.scope import caret
 from acdef.errors import Issue, Loc, ModelError
 from acdef.format.model import Aircraft
 from acdef.format.yamlio import Located
@@ -97,5 +98,6 @@ def syntax_issues(data: dict[str, Any], doc: Located) -> list[Issue]:
         except ExprError as exc:
             lead = len(text) - len(text.lstrip())
             line, col = doc.value_where(loc, lead + exc.col)
-            out.append(Issue(str(exc), doc.file, line, col, loc, exc.code))
+            context = caret(one_line(text).strip(), exc.col) if exc.code == "syntax" else ""
+            out.append(Issue(str(exc), doc.file, line, col, loc, exc.code, context))
     return out

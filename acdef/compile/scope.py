@@ -8,11 +8,12 @@ Every resolution is recorded in :attr:`Scope.record`, so later tools reuse it.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from pathlib import Path
 
 from acdef.compile import eom
-from acdef.compile.expr import ExprError, Resolver, compile_expr
+from acdef.compile.expr import ExprError, Resolver, compile_expr, one_line
 from acdef.compile.record import Expression, PolynomialRecord, Ref, ScopeRecord
 from acdef.compile.tables import load_table
 from acdef.errors import Issue, Loc
@@ -86,6 +87,7 @@ class Scope:
         self.coeffs.update(self.body_coeffs)
         self.var_nodes: dict[str, int | None] = {}
         self._busy: list[str] = []
+        self._unknown: dict[str, tuple[Issue, str, list[str]]] = {}  # name -> (its issue, message, other uses)
         self.record = ScopeRecord(key, self.prefix, spec, dict(self.constants), dict(spec.tables),
                                   {n: p for n, p in self.polys.items() if p is not None})
 
@@ -223,14 +225,35 @@ class Scope:
                 return None
             if raise_ and exc.code in ("cycle",):
                 raise
+            flat = one_line(text).strip()
             if exc.code == "needs_1_1":  # raised by a name look-up, which knows no column
-                exc.col = _name_offset(text.strip(), str(exc).split("'")[1])
+                exc.col = _name_offset(flat, str(exc).split("'")[1])
             line, col = self.doc.value_where(loc, lead + exc.col)
-            where = f" in '{display(text.strip())}'" if len(text) < 120 else ""
-            self.issues.append(Issue(f"{exc}{where}", self.doc.file, line, col, loc, exc.code))
+            if exc.code == "syntax":
+                self.issues.append(Issue(str(exc), self.doc.file, line, col, loc, exc.code, caret(flat, exc.col)))
+            elif not self._seen_unknown(exc, line, loc):
+                where = f" in '{display(flat)}'" if len(text) < 120 else ""
+                self.issues.append(Issue(f"{exc}{where}", self.doc.file, line, col, loc, exc.code))
+                self._first_unknown(exc, self.issues[-1])
             if raise_:
                 raise ExprError(str(exc), 0, "reported") from None
             return None
+
+    def _first_unknown(self, exc: ExprError, issue: Issue) -> None:
+        m = _UNKNOWN.match(str(exc))
+        if exc.code == "unknown_name" and m:
+            self._unknown[m.group(1)] = (issue, issue.message, [])
+
+    def _seen_unknown(self, exc: ExprError, line: int, loc: Loc) -> bool:
+        """An unknown name already reported in this file: its issue lists this use too (one cause, one error)."""
+        m = _UNKNOWN.match(str(exc))
+        if exc.code != "unknown_name" or not m or m.group(1) not in self._unknown:
+            return False
+        issue, message, uses = self._unknown[m.group(1)]
+        uses.append(f"line {line} ({'.'.join(str(k) for k in loc)})")
+        more = f" and {len(uses) - 4} more" if len(uses) > 4 else ""
+        issue.message = f"{message}; also used at {', '.join(uses[:4])}{more}"
+        return True
 
     def expression(self, text: str, loc: Loc) -> Expression | None:
         """Compile ``text`` (written at ``loc``) and keep its record; ``None`` if it failed (reported)."""
@@ -249,9 +272,22 @@ class Scope:
         return rec
 
 
+_UNKNOWN = re.compile(r"unknown (?:name|function) '([^']*)'")
+
+
+def caret(text: str, col: int, width: int = 100) -> str:
+    """Two lines: the expression ``text`` (one line; a window of about ``width`` characters around
+    ``col`` when longer) and a caret under its character ``col``, both indented four spaces."""
+    col = max(0, min(col, len(text)))
+    start = max(0, min(col - width // 2, len(text) - width))
+    shown = text[start:start + width]
+    head = "..." if start > 0 else ""
+    tail = "..." if start + len(shown) < len(text) else ""
+    pad = len(display(head + shown[:col - start]))  # what the terminal shows before the caret
+    return f"    {display(head + shown + tail)}\n    {' ' * pad}^"
+
+
 def _name_offset(text: str, name: str) -> int:
     """Where ``name`` first appears as a whole name in ``text`` (0 if nowhere)."""
-    import re
-
     m = re.search(rf"(?<![A-Za-z0-9_.]){re.escape(name)}(?![A-Za-z0-9_])", text)
     return m.start() if m else 0

@@ -53,8 +53,7 @@ class Located:
         line, col = start
         lines = self.lines
         if line < len(lines) and lines[line - 1][col - 1:col] in ("|", ">"):  # block scalar: text on the next line
-            line += 1
-            col = len(lines[line - 1]) - len(lines[line - 1].lstrip()) + 1
+            return self._block_where(line, col, offset)
         while line <= len(lines):
             text = lines[line - 1]
             seg = len(text.rstrip()) - (col - 1)
@@ -67,6 +66,49 @@ class Located:
             nxt = lines[line - 1]
             col = len(nxt) - len(nxt.lstrip()) + 1
         return start
+
+    def _block_where(self, line: int, col: int, offset: int) -> Position:
+        """(line, col) of character ``offset`` of the block scalar whose ``|`` or ``>`` is at (line, col).
+
+        The content lines are those indented at least as far as the first non-blank one (or as an
+        explicit indentation digit says); each keeps its text after that indentation.  A literal
+        (``|``) block keeps every line break; a folded one (``>``) reads a break between two lines
+        as one space, or as the blank lines between them, and keeps it beside a more-indented line.
+        """
+        lines = self.lines
+        header = lines[line - 1][col - 1:].split("#")[0].strip()
+        literal = header.startswith("|")
+        digits = [c for c in header[1:] if c.isdigit()]
+        body = list(range(line, len(lines)))  # 0-based indices of the lines after the indicator
+        indents = [len(lines[i]) - len(lines[i].lstrip()) for i in body if lines[i].strip()]
+        if not indents:
+            return line, col
+        parent = len(lines[line - 1]) - len(lines[line - 1].lstrip())
+        indent = parent + int(digits[0]) if digits else indents[0]
+        content: list[int] = []
+        for i in body:
+            if lines[i].strip() and len(lines[i]) - len(lines[i].lstrip()) < indent:
+                break
+            content.append(i)
+        prev: int | None = None  # the last non-blank content line
+        blanks = 0
+        for i in content:
+            text = lines[i]
+            if not text.strip():
+                blanks += 1
+                continue
+            if prev is not None:
+                more = any(len(lines[j]) - len(lines[j].lstrip()) > indent for j in (prev, i))
+                offset -= blanks + 1 if literal or more else max(1, blanks)
+            if offset < 0:  # inside the break before this line: its end
+                return prev + 1 if prev is not None else i + 1, len(lines[prev if prev is not None else i]) + 1
+            seg = len(text) - indent
+            if offset <= seg:
+                return i + 1, indent + 1 + offset
+            offset -= seg
+            prev, blanks = i, 0
+        last = prev if prev is not None else content[-1]
+        return last + 1, len(lines[last]) + 1
 
     def where(self, loc: Loc) -> Position:
         """Best (line, col) for ``loc``: the deepest prefix of the path that has a position."""
