@@ -310,3 +310,19 @@ def test_an_unknown_name_used_in_many_places_is_one_error(tmp_path, capsys):
 def test_different_unknown_names_are_different_errors(tmp_path):
     p = _mini(tmp_path, '  thrust_lb: "thrust"\n', '  thrust_lb: "thrust"\n  o1: "aa + 1"\n  o2: "bb + 1"\n')
     assert sorted(i.message.split("'")[1] for i in _issues(p)) == ["aa", "bb"]
+
+
+@pytest.mark.parametrize("name", ["", ".", "..", "dir/", ".hidden", "a/.yaml"])
+def test_new_and_copy_refuse_names_that_are_no_aircraft_file(tmp_path, monkeypatch, capsys, name):
+    monkeypatch.chdir(tmp_path)
+    for argv in (["new", name], ["copy", "hl20", name]):
+        code, _, e = run(capsys, *argv)
+        assert code == 2 and "is no aircraft file name" in e
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_destination_through_a_file_is_an_error_not_a_traceback(tmp_path, capsys):
+    (tmp_path / "x").write_text("")
+    for argv in (["new", str(tmp_path / "x" / "y")], ["copy", "f16", str(tmp_path / "x" / "y.yaml")]):
+        code, _, e = run(capsys, *argv)
+        assert code in (1, 2) and "Not a directory" in e

@@ -72,11 +72,18 @@ def _write_set(files: dict[Path, bytes]) -> None:
         raise
 
 
+def _yaml_name(name: str, command: str) -> Path:
+    """``name`` as a YAML file name (``.yaml`` added unless it ends in .yaml/.yml); a name with no
+    stem, a hidden one or a folder is a :class:`UsageError`."""
+    target = Path(name if name.endswith((".yaml", ".yml")) else f"{name}.yaml")
+    if name.endswith(("/", ".")) or not target.stem.strip() or target.stem.startswith("."):
+        raise UsageError(f"{command}: '{name}' is no aircraft file name (e.g. my-plane or my-plane.yaml)")
+    return target
+
+
 def cmd_new(args: argparse.Namespace) -> int:
     """Write a starter aircraft ``NAME.yaml`` that validates, trims and flies as written."""
-    target = Path(args.name if args.name.endswith((".yaml", ".yml")) else f"{args.name}.yaml")
-    if not target.stem:
-        raise UsageError(f"new: '{args.name}' is no file name")
+    target = _yaml_name(args.name, "new")
     _refuse_existing([target], args.force)
     text = starter_text(target.stem, target.name, str(schema_file()))
     _write_set({target: text.encode("utf-8")})
@@ -146,9 +153,7 @@ def cmd_copy(args: argparse.Namespace) -> int:
     """
     src = build.resolve_path(aircraft_path(args.aircraft))
     built = build.load(src)  # only a model that loads is copied
-    dest = Path(args.dest if args.dest.endswith((".yaml", ".yml")) else f"{args.dest}.yaml")
-    if not dest.stem:
-        raise UsageError(f"copy: '{args.dest}' is no file name")
+    dest = _yaml_name(args.dest, "copy")
     base = src.absolute().parent
     folder = dest.parent / dest.stem
     files: dict[Path, bytes] = {}
