@@ -79,8 +79,9 @@ def table_scalar(pt: PreparedTable, xs: list[float]) -> float:
     flat = pt.flat
     if pt.wide:  # values near 1e308: the form that cannot overflow (see acdef.ir.wide_values)
         sub = v[tuple(slice(i, i + 2) for i in idx)]
-        for f in reversed(frac):
-            sub = (1.0 - f) * sub[..., 0] + f * sub[..., 1]
+        with np.errstate(over="ignore", invalid="ignore"):  # IEEE inf/nan only where the result overflows
+            for f in reversed(frac):
+                sub = (1.0 - f) * sub[..., 0] + f * sub[..., 1]
         return float(sub)
     if d == 1:
         i, f = idx[0], frac[0]
