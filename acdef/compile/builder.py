@@ -13,7 +13,7 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from acdef.compile import dynstates, eom
+from acdef.compile import dynstates, eom, propeller
 from acdef.compile.catalog import model_roots
 from acdef.compile.checks import check_aircraft, check_polynomials, check_sources
 from acdef.compile.mass import check_mass_1_1
@@ -66,6 +66,7 @@ class Builder:
         decl = [StateInfo(s.name, s.units, s.description) for s in ac.states]
         self.states = [StateInfo(n, u) for n, u in zip(RIGID_BODY_STATES, RIGID_BODY_UNITS)] + eng_states + decl
         self.states += dynstates.actuator_states(ac)  # format 1.1: after the declared states
+        self.states += propeller.rpm_states(ac)  # format 1.1: then the propeller rpm states
         self.controls = list(ac.controls)
         self.overrides = overrides
         inputs = [s.name for s in self.states] + [c.name for c in self.controls] + list(overrides)
@@ -74,6 +75,7 @@ class Builder:
         self.derived = self.builtins.nodes
         self.engine_files: dict[str, Path] = {}
         self.loaded = dict(engines or {})
+        self.rpm_dots: dict[str, int] = {}  # propeller rpm state -> its derivative node (format 1.1)
 
     def builtin(self, n: str) -> int | None:
         return self.builtins.get(n)
@@ -85,6 +87,7 @@ class Builder:
         check_mass_1_1(ac, self.doc, self.issues)
         check_placement(ac, self.doc, self.issues)
         dynstates.check(ac, self.doc, self.issues)
+        propeller.check_rpm_states(ac, self.doc, self.issues)
         # inputs and derived quantities (atmosphere, nondimensional rates, mass data)
         for st in self.states:
             self.builtins.bind(st.name, p.input(st.name), Ref("state", st.name))
@@ -114,6 +117,9 @@ class Builder:
             thrusts.append(thrust)
             installed.append(Installed(e, thrust, spin))
             state_dots[e.state] = rec.power_dot.node
+            if e.rpm_state is not None and e.rpm_state in self.rpm_dots:  # format 1.1 propeller
+                state_dots[e.rpm_state] = self.rpm_dots[e.rpm_state]
+                self.builtins.bind(f"v_induced_{e.name}", p.outputs[f"{e.name}.v_induced"])
             trim_exprs[e.state] = rec.command.node
             engines.append(rec)
         total_thrust = p.sum(*thrusts)
@@ -223,8 +229,17 @@ class Builder:
             return None
         escope.bind_local("command", cmd.node, escope.prefix + "command")
         pdot = escope.expression(spec.power_dot, ("power_dot",))
+        if not propeller.check_include(spec, edoc, e, k, self.doc, self.issues):
+            return None
+        prop = None if spec.propeller is None else propeller.propeller_nodes(spec, e, escope, self.derived)
+        if spec.propeller is not None and prop is None:
+            return None
         thrust = escope.expression(spec.thrust, ("thrust",))
         spin = self._spin(spec, edoc, escope)
+        if prop is not None:
+            spin = prop.spin if spin is None else spin
+            p.outputs.update({f"{e.name}.{n}": i for n, i in prop.named.items()})
+            self.rpm_dots[str(e.rpm_state)] = prop.rpm_dot
         for n in spec.variables:
             escope.named(n)
         if pdot is None or thrust is None:

@@ -106,6 +106,9 @@ class Plant:
         x[State.VT], x[State.H] = spec.vt, spec.h
         for s in self.built.aircraft.states:
             x[self.state_names.index(s.name)] = s.initial
+        for rec in self.built.engines:  # format 1.1 propeller rpm: its initial_rpm
+            if rec.ref.rpm_state is not None and rec.spec.propeller is not None:
+                x[self.state_names.index(rec.ref.rpm_state)] = rec.spec.propeller.initial_rpm
         return x
 
     def default_u(self) -> FloatArray:

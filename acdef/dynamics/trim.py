@@ -270,7 +270,8 @@ def _check_finite(vt: float, h: float, gamma_deg: float | None, turn_rate_deg: f
 def equilibrium_states(plant: Plant) -> list[str]:
     """Declared states with ``trim: equilibrium`` (format 1.1): free by default, derivative = 0 an equation."""
     ac = plant.built.aircraft
-    return [s.name for s in ac.states if dynstates.state_trim(ac, s) == "equilibrium"]
+    props = [e.rpm_state for e in ac.engines if e.rpm_state is not None]  # propeller rpm: Q_engine = Q_prop
+    return [s.name for s in ac.states if dynstates.state_trim(ac, s) == "equilibrium"] + props
 
 
 def default_free(plant: Plant, mode: str = "spec") -> list[str]:
@@ -279,7 +280,8 @@ def default_free(plant: Plant, mode: str = "spec") -> list[str]:
     ac = plant.built.aircraft
     names = [n for n in DEFAULT_FREE if not (n == "beta" and mode == "zero-sideslip")]
     names += [c.name for c in plant.built.controls if not c.config]
-    return names + [s.name for s in ac.states if dynstates.state_trim(ac, s) in ("equilibrium", "free")]
+    names += [s.name for s in ac.states if dynstates.state_trim(ac, s) in ("equilibrium", "free")]
+    return names + [e.rpm_state for e in ac.engines if e.rpm_state is not None]
 
 
 def _held_rule(plant: Plant, name: str) -> str:

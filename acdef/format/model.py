@@ -260,6 +260,24 @@ class EngineOrientation(Strict):
                                         " force component (toe-out of a right engine, toe-in of a left).")
 
 
+class Propeller(Strict):
+    """Format 1.1: a propeller driven by the engine's shaft power, with its own rpm state (the
+    include's ``rpm_state``).  Inside ``ct``, ``cp`` and ``blade_angle`` the names ``J`` (advance
+    ratio V/(nD)), ``rpm`` (propeller rpm) and ``n`` (rev/s) are visible; see docs/format.md."""
+
+    diameter: float = Field(gt=0, description="Propeller diameter D, ft.")
+    ct: Expr = Field(description="Thrust coefficient CT(J[, blade_angle]): T = CT rho n^2 D^4.")
+    cp: Expr = Field(description="Power coefficient CP(J[, blade_angle]): P = CP rho n^3 D^5.")
+    blade_angle: Expr | None = Field(None, description="Blade angle, deg, for variable pitch (visible in ct, cp).")
+    inertia: float = Field(gt=0, description="Rotational inertia of propeller and engine at the propeller"
+                                             " shaft, slug ft^2.")
+    gear_ratio: float = Field(1.0, gt=0, description="Engine rpm / propeller rpm.")
+    power_hp: Expr = Field(description="Engine shaft power, hp (of throttle, power, engine_rpm, h, ...).")
+    sense: Literal[1, -1] = Field(1, description="1: turning clockwise seen from behind; -1: counter-clockwise.")
+    min_rpm: float = Field(60.0, gt=0, description="Floor of propeller rpm in J and in Q = P/omega (n -> 0 guard).")
+    initial_rpm: float = Field(2000.0, gt=0, description="Propeller rpm trim starts from.")
+
+
 class EngineRef(Strict):
     """Include a reusable engine file, scaled.  Its state and thrust are named after ``name``."""
 
@@ -273,6 +291,8 @@ class EngineRef(Strict):
         None, description="Format 1.1: thrust point relative to the c.g., ft (default: at the c.g.).")
     orientation: EngineOrientation | None = Field(
         None, description="Format 1.1: thrust-line direction, deg (default: along +x body).")
+    rpm_state: Name | None = Field(None, description="Format 1.1: name of the propeller rpm state this engine"
+                                                     " adds (an engine file with a propeller needs it).")
     source: SourceId
 
 
@@ -347,6 +367,7 @@ class Engine(Strict):
         None, description="Format 1.1: angular momentum of the engine's rotating parts, slug ft^2/s, right-handed"
                           " about its thrust line (positive: clockwise seen from behind), e.g. 'I_rotor*rpm*pi/30'.")
     power_units: str = "percent"
+    propeller: Propeller | None = Field(None, description="Format 1.1: a propeller with an rpm state.")
 
 
 def json_schema(kind: str = "aircraft") -> dict[str, Any]:
