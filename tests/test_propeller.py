@@ -248,6 +248,29 @@ def test_variable_pitch_blade_angle(tmp_path):
     assert out["main.prop_torque"] == pytest.approx(ref["main.prop_torque"] * 17 / 22, rel=1e-12)
 
 
+def test_fixing_rpm_drops_its_equation(plant):
+    """Fixed at the free trim's rpm, trim drops rpm_dot = 0 and finds the same state (a fixed-pitch
+    propeller's thrust is then set by rpm and V alone; the throttle moves nothing but rpm_dot)."""
+    free = trim(plant)
+    i = plant.state_names.index("rpm")
+    res = trim(plant, fix={"rpm": float(free.x[i])})
+    assert res.converged and "rpm_dot" not in res.residuals and "rpm" not in res.free
+    assert res.x[i] == free.x[i]
+    keep = [k for k, n in enumerate(plant.state_names) if n != "power"]  # power = 100*throttle: undetermined
+    np.testing.assert_allclose(res.x[keep], free.x[keep], atol=1e-6)
+
+
+def test_gear_ratio_feeds_engine_rpm(tmp_path):
+    """engine_rpm = gear_ratio * rpm in power_hp; torque at the propeller shaft is P / Omega_prop."""
+    eng = PROP_ENGINE.replace("  inertia:", "  gear_ratio: 2\n  inertia:")
+    geared = Plant(build.load(write(tmp_path, engine=eng)))
+    out = geared.evaluate(state(geared, rpm=1200.0), controls(geared))
+    s = out["rho"] / RHO0
+    hp = HP_MAX * 0.75 * (2400 / RPM_MAX) * (s - (1 - s) / 7.55)
+    assert out["main.shaft_power_hp"] == pytest.approx(hp, rel=1e-12)
+    assert out["main.engine_torque"] == pytest.approx(550 * hp / (2 * math.pi * 20), rel=1e-12)
+
+
 def test_it_flies(plant):
     """From the trim, a 10 s run stays at the trim rpm and airspeed (the rpm state integrates)."""
     res = trim(plant)
