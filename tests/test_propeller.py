@@ -8,6 +8,7 @@ Checked against things nobody here wrote:
   test compares the copy below with the installed jsbsim package's file when it is installed);
 * momentum theory of the actuator disc, T = 2 rho A (V + v_i) v_i, so static v_i = sqrt(T/(2 rho A))
   (McCormick ch. 6; Glauert);
+* JSBSim's FGPropeller itself (when jsbsim is installed), on its c172p at three (J, rpm, altitude);
 * the Gagg-Ferrar altitude factor of a normally aspirated piston engine, P/P_SL = sigma - (1 - sigma)/7.55
   (Gagg & Ferrar 1934, as given by Gudmundsson, *General Aviation Aircraft Design*, 2014, sec. 7.2);
 * every back end (interpreter, generated NumPy and C) agrees on the model.
@@ -229,6 +230,42 @@ def test_tables_are_jsbsims_c172p_propeller():
               for t in root.findall("table")}
     np.testing.assert_array_equal(tables["C_THRUST"], np.column_stack([CT_J, CT]))
     np.testing.assert_array_equal(tables["C_POWER"], np.column_stack([CP_J, CP]))
+
+
+def jsbsim_c172p(jsbsim, h: float, u: float, throttle: float) -> dict[str, float]:
+    """JSBSim's c172p, engine running, 20 steps from (h ft, u ft/s, level): FGPropeller's state."""
+    f = jsbsim.FGFDMExec(None)
+    f.set_debug_level(0)
+    f.load_model("c172p")
+    for k, v in (("ic/h-sl-ft", h), ("ic/u-fps", u), ("ic/v-fps", 0), ("ic/w-fps", 0), ("ic/theta-deg", 0)):
+        f[k] = v
+    f.run_ic()
+    f["propulsion/set-running"] = -1
+    f["fcs/throttle-cmd-norm"], f["fcs/mixture-cmd-norm"] = throttle, 0.9
+    for _ in range(20):
+        f.run()
+    names = ("advance-ratio", "propeller-rpm", "thrust-lbs", "propeller-power-ftlbps", "prop-induced-velocity_fps",
+             "helical-tip-Mach")
+    return {n: f[f"propulsion/engine/{n}"] for n in names} | {"rho": f["atmosphere/rho-slugs_ft3"]}
+
+
+@pytest.mark.parametrize("h, u, throttle", [(3000.0, 150.0, 0.8), (0.0, 80.0, 1.0), (8000.0, 150.0, 0.5)])
+def test_thrust_power_and_wash_agree_with_jsbsims_fgpropeller(plant, h, u, throttle):
+    """At JSBSim's (J, rpm, altitude), acdef's thrust, absorbed power (Q_prop * Omega) and induced
+    velocity are FGPropeller's, scaled by the density ratio (the two atmospheres differ by up to ~1e-3).
+    FGPropeller updates rpm after computing thrust, so the rpm it reports is a step later: 1e-3."""
+    jsbsim = pytest.importorskip("jsbsim")
+    j = jsbsim_c172p(jsbsim, h, u, throttle)
+    assert j["helical-tip-Mach"] < 0.85  # below 0.85 its CT_MACH and CP_MACH factors are 1
+    n = j["propeller-rpm"] / 60
+    V = j["advance-ratio"] * n * D
+    out = plant.evaluate(state(plant, vt=V, alpha=0.0, beta=0.0, h=h, rpm=j["propeller-rpm"]), controls(plant))
+    assert out["main.J"] == pytest.approx(j["advance-ratio"], rel=1e-12)
+    k = j["rho"] / out["rho"]
+    assert k == pytest.approx(1.0, abs=2e-3)
+    assert out["main.prop_thrust"] * k == pytest.approx(j["thrust-lbs"], rel=1e-3)
+    assert out["main.prop_torque"] * 2 * math.pi * n * k == pytest.approx(j["propeller-power-ftlbps"], rel=1e-3)
+    assert out["main.v_induced"] == pytest.approx(j["prop-induced-velocity_fps"], rel=1e-3)
 
 
 def test_variable_pitch_blade_angle(tmp_path):
