@@ -23,6 +23,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 from conftest import MINI
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from acdef.backends import backend
 from acdef.backends.cache import find_compiler
@@ -329,12 +331,23 @@ def test_propeller_needs_format_1_1(tmp_path):
     assert "needs_1_1" in codes(write(tmp_path, aircraft=v1))
 
 
+def test_a_propeller_engine_file_validates_on_its_own(tmp_path):
+    from acdef.compile.engine_files import validate_engine_file
+    f = tmp_path / "prop-engine.yaml"
+    f.write_text(PROP_ENGINE)
+    assert validate_engine_file(f) == []
+    f.write_text(PROP_ENGINE.replace("format_version: 1.1", "format_version: 1"))
+    assert [i.code for i in validate_engine_file(f)] == ["needs_1_1"]
+
+
 def test_propeller_and_rpm_state_go_together(tmp_path):
     assert "missing_key" in codes(write(tmp_path, aircraft=LIGHT.replace(" rpm_state: rpm,", "")))
     plain = PROP_ENGINE.split("propeller:")[0].replace('thrust: "prop_thrust"', 'thrust: "100*power"')
     assert "unknown_name" in codes(write(tmp_path, engine=plain))
     taken = LIGHT.replace("rpm_state: rpm,", "rpm_state: lag,")
     assert "duplicate_name" in codes(write(tmp_path, aircraft=taken))
+    shadow = PROP_ENGINE.replace('sigma: "rho/', 'J: "0.5"\n  sigma: "rho/')  # J is the propeller's
+    assert "duplicate_name" in codes(write(tmp_path, engine=shadow))
 
 
 @pytest.fixture(scope="module")
@@ -367,3 +380,24 @@ def test_back_ends_agree_on_propeller_engines(back_ends):
         got = be.outputs(x, u)
         for k in COMPARED:
             np.testing.assert_allclose(got[k], want[k], rtol=1e-12, atol=1e-9)
+
+
+def test_back_ends_agree_on_propeller_engines_at_single_states(back_ends):
+    plant, bes = back_ends
+    fin = dict(allow_nan=False, allow_infinity=False)
+    bounds = {"vt": (1, 600), "alpha": (-0.9, 1.6), "beta": (-0.8, 0.8), "p": (-3, 3), "q": (-3, 3), "r": (-3, 3),
+              "h": (-1000, 30000), "power": (0, 100), "rpm": (0, 3500)}
+    states = st.tuples(*[st.floats(*bounds.get(n, (-2, 2)), **fin) for n in plant.state_names])
+    ctrls = st.tuples(*[st.floats(a, b, **fin) for a, b in zip(plant.u_min, plant.u_max)])
+
+    @settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+    @given(states, ctrls)
+    def check(xs, us):
+        x, u = np.array(xs), np.array(us)
+        ref, want = plant.deriv(x, u), plant.evaluate(x, u)
+        for be in bes:
+            np.testing.assert_allclose(be.deriv(x, u), ref, rtol=1e-12, atol=1e-10)
+            got = be.outputs(x, u)
+            for k in COMPARED:
+                np.testing.assert_allclose(got[k], want[k], rtol=1e-12, atol=1e-9)
+    check()

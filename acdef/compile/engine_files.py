@@ -13,16 +13,19 @@ from acdef.format.yamlio import Located
 
 
 @cache
-def _host() -> Aircraft:
-    """A neutral aircraft with one engine include, so an engine's expressions see every built-in."""
+def _host(propeller: bool = False) -> Aircraft:
+    """A neutral aircraft with one engine include, so an engine's expressions see every built-in
+    (format 1.1 with an rpm state for an engine file with a propeller)."""
+    rpm = {"rpm_state": "rpm"} if propeller else {}
     return Aircraft.model_validate({
-        "format_version": 1, "meta": {"name": "engine host", "references": [{"id": "host", "citation": "acdef"}]},
+        "format_version": 1.1 if propeller else 1,
+        "meta": {"name": "engine host", "references": [{"id": "host", "citation": "acdef"}]},
         "geometry": {"S": 1, "b": 1, "cbar": 1, "source": "host"},
         "mass": {"weight": 1, "Ix": 1, "Iy": 1, "Iz": 1, "xcg": 0, "xcg_ref": 0, "source": "host"},
         "controls": [{"name": "throttle", "symbol": "dth", "units": "nd", "min": 0, "max": 1, "source": "host"}],
         "coefficients": {c: "0" for c in ("CX", "CY", "CZ", "Cl", "Cm", "Cn")},
         "engines": [{"name": "engine", "file": "<validated engine>", "throttle": "throttle", "state": "power",
-                     "source": "host"}],
+                     "source": "host", **rpm}],
         "trim": {"vt": 100}})
 
 
@@ -40,8 +43,8 @@ def validate_engine_file(path: str | Path) -> list[Issue]:
         return issues
     # compiled as an include of the host: its table and expression issues name the resolved path
     resolved = Path(path).resolve()
-    host = Builder(_host(), Located({}, {}, "<engine host>"), resolved.parent / "host.yaml",
-                   engines={"engine": LoadedEngine.read(resolved)})
+    host = Builder(_host(loaded.spec.propeller is not None), Located({}, {}, "<engine host>"),
+                   resolved.parent / "host.yaml", engines={"engine": LoadedEngine.read(resolved)})
     try:
         host.run()
     except ModelError as exc:

@@ -35,6 +35,8 @@ if TYPE_CHECKING:
 
 #: horsepower, ft lb/s
 HP = 550.0
+#: the names a propeller binds in its engine file's scope
+LOCAL_NAMES = ("rpm", "n", "J", "engine_rpm", "blade_angle", "prop_thrust", "prop_torque", "v_induced")
 
 
 @dataclass(frozen=True)
@@ -83,6 +85,14 @@ def check_include(spec: Engine, edoc: Located, e: EngineRef, k: int, doc: Locate
     if not format_1_1(spec):
         issues.append(edoc.issue("'propeller' is a keyword of format 1.1: it needs format_version: 1.1",
                                  ("propeller",), "needs_1_1"))
+        return False
+    own = {n for b in spec.constants for n in b.values} | set(spec.variables) | set(spec.tables) \
+        | set(spec.polynomials)
+    clash = [n for n in LOCAL_NAMES if n in own]
+    for n in clash:
+        issues.append(edoc.issue(f"'{n}' is a name the propeller defines: the engine file may not define it too",
+                                 ("propeller",), "duplicate_name"))
+    if clash:
         return False
     if e.rpm_state is None:
         issues.append(doc.issue(f"engine '{e.name}': {e.file} has a propeller, so the include needs"
