@@ -70,3 +70,42 @@ def write(tmp_path: Path, name: str, text: str) -> Path:
     p = tmp_path / name
     p.write_text(textwrap.dedent(text))
     return p
+
+
+def write_with_engine(tmp_path: Path, text: str, name: str = "mini.yaml") -> Path:
+    """``text`` written as ``name`` beside MINI's engine file (``mini-engine.yaml``)."""
+    (tmp_path / "mini-engine.yaml").write_text(MINI_ENGINE)
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def envelope_points(plant, n: int, seed: int):
+    """MINI-shaped states and controls spread over the flight envelope (ft/s, rad, rad/s, ft, percent, deg)."""
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    x = np.zeros((n, plant.n))
+    x[:, 0] = rng.uniform(250, 900, n)
+    x[:, 1] = rng.uniform(-0.3, 0.5, n)
+    x[:, 2] = rng.uniform(-0.3, 0.3, n)
+    x[:, 3:6] = rng.uniform(-1.0, 1.0, (n, 3))
+    x[:, 6:9] = rng.uniform(-1.5, 1.5, (n, 3))
+    x[:, 9:11] = rng.uniform(-1e4, 1e4, (n, 2))
+    x[:, 11] = rng.uniform(0, 30000, n)
+    x[:, 12] = rng.uniform(10, 100, n)
+    x[:, 13] = rng.uniform(-20, 20, n)
+    u = rng.uniform(plant.u_min, plant.u_max, (n, plant.m))
+    return x, u
+
+
+def assert_back_ends_agree(plant, back_ends, x, u, compared, atol_deriv: float = 1e-10) -> None:
+    """Each back end's derivative and ``compared`` outputs equal the interpreter's (rtol 1e-12)."""
+    import numpy as np
+
+    ref, want = plant.deriv(x, u), plant.evaluate(x, u)
+    for be in back_ends:
+        np.testing.assert_allclose(be.deriv(x, u), ref, rtol=1e-12, atol=atol_deriv)
+        got = be.outputs(x, u)
+        for k in compared:
+            np.testing.assert_allclose(got[k], want[k], rtol=1e-12, atol=1e-9)

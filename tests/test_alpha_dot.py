@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import MINI, MINI_ENGINE
+from conftest import MINI, MINI_ENGINE, envelope_points, write_with_engine
 
 from acdef.backends import backend
 from acdef.backends.cache import find_compiler
@@ -47,28 +47,10 @@ def mini_11(cz: str = f"{CZ_ADOT}*alpha_dot*cq2v", cm: str = f"{CM_ADOT}*alpha_d
     return t
 
 
-def write(tmp_path, text: str, name: str = "mini.yaml"):
-    (tmp_path / "mini-engine.yaml").write_text(MINI_ENGINE)
-    p = tmp_path / name
-    p.write_text(text)
-    return p
+write = write_with_engine
 
 
-def random_points(plant: Plant, n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
-    """States and controls spread over the flight envelope (ft/s, rad, rad/s, ft, percent, deg)."""
-    rng = np.random.default_rng(seed)
-    x = np.zeros((n, plant.n))
-    x[:, 0] = rng.uniform(250, 900, n)
-    x[:, 1] = rng.uniform(-0.3, 0.5, n)
-    x[:, 2] = rng.uniform(-0.3, 0.3, n)
-    x[:, 3:6] = rng.uniform(-1.0, 1.0, (n, 3))
-    x[:, 6:9] = rng.uniform(-1.5, 1.5, (n, 3))
-    x[:, 9:11] = rng.uniform(-1e4, 1e4, (n, 2))
-    x[:, 11] = rng.uniform(0, 30000, n)
-    x[:, 12] = rng.uniform(10, 100, n)
-    x[:, 13] = rng.uniform(-20, 20, n)
-    u = rng.uniform(plant.u_min, plant.u_max, (n, plant.m))
-    return x, u
+random_points = envelope_points
 
 
 def fixed_point(f_model: Interpreter, x: np.ndarray, u: np.ndarray, ia: int, ib: int) -> list[float]:

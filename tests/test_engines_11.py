@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import MINI, MINI_ENGINE
+from conftest import MINI, MINI_ENGINE, assert_back_ends_agree
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -248,12 +248,7 @@ def test_back_ends_agree_on_placed_engines_in_batches(placed_back_ends):
     hi = [900, 0.3, 0.3, 1, 1, 1, 1.5, 1.5, 1.5, 1e4, 1e4, 30000, 100, 100, 20]
     x = rng.uniform(lo, hi, (n, plant.n))
     u = rng.uniform(plant.u_min, plant.u_max, (n, plant.m))
-    ref, want = plant.deriv(x, u), plant.evaluate(x, u)
-    for be in bes:
-        np.testing.assert_allclose(be.deriv(x, u), ref, rtol=1e-12, atol=1e-12)
-        got = be.outputs(x, u)
-        for k in COMPARED:
-            np.testing.assert_allclose(got[k], want[k], rtol=1e-12, atol=1e-9)
+    assert_back_ends_agree(plant, bes, x, u, COMPARED, atol_deriv=1e-12)
 
 
 def test_back_ends_agree_on_placed_engines_at_single_states(placed_back_ends):
@@ -268,12 +263,7 @@ def test_back_ends_agree_on_placed_engines_at_single_states(placed_back_ends):
     @given(states, ctrls)
     def check(xs, us):
         x, u = np.array(xs), np.array(us)
-        ref, want = plant.deriv(x, u), plant.evaluate(x, u)
-        for be in bes:
-            np.testing.assert_allclose(be.deriv(x, u), ref, rtol=1e-12, atol=1e-10)
-            got = be.outputs(x, u)
-            for k in COMPARED:
-                np.testing.assert_allclose(got[k], want[k], rtol=1e-12, atol=1e-9)
+        assert_back_ends_agree(plant, bes, x, u, COMPARED, atol_deriv=1e-10)
     check()
 
 

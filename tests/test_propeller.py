@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import MINI
+from conftest import MINI, assert_back_ends_agree
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -374,12 +374,7 @@ def test_back_ends_agree_on_propeller_engines(back_ends):
     x = rng.uniform([lo.get(k, -1) for k in names], [hi.get(k, 1) for k in names], (n, plant.n))
     x[:10, names.index("rpm")] = 0.0  # the n -> 0 guard
     u = rng.uniform(plant.u_min, plant.u_max, (n, plant.m))
-    ref, want = plant.deriv(x, u), plant.evaluate(x, u)
-    for be in bes:
-        np.testing.assert_allclose(be.deriv(x, u), ref, rtol=1e-12, atol=1e-10)
-        got = be.outputs(x, u)
-        for k in COMPARED:
-            np.testing.assert_allclose(got[k], want[k], rtol=1e-12, atol=1e-9)
+    assert_back_ends_agree(plant, bes, x, u, COMPARED, atol_deriv=1e-10)
 
 
 def test_back_ends_agree_on_propeller_engines_at_single_states(back_ends):
@@ -394,10 +389,5 @@ def test_back_ends_agree_on_propeller_engines_at_single_states(back_ends):
     @given(states, ctrls)
     def check(xs, us):
         x, u = np.array(xs), np.array(us)
-        ref, want = plant.deriv(x, u), plant.evaluate(x, u)
-        for be in bes:
-            np.testing.assert_allclose(be.deriv(x, u), ref, rtol=1e-12, atol=1e-10)
-            got = be.outputs(x, u)
-            for k in COMPARED:
-                np.testing.assert_allclose(got[k], want[k], rtol=1e-12, atol=1e-9)
+        assert_back_ends_agree(plant, bes, x, u, COMPARED, atol_deriv=1e-10)
     check()
