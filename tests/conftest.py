@@ -109,3 +109,22 @@ def assert_back_ends_agree(plant, back_ends, x, u, compared, atol_deriv: float =
         got = be.outputs(x, u)
         for k in compared:
             np.testing.assert_allclose(got[k], want[k], rtol=1e-12, atol=1e-9)
+
+
+def assert_back_ends_agree_at_single_states(plant, back_ends, lo, hi, compared, examples: int = 50) -> None:
+    """:func:`assert_back_ends_agree` at hypothesis single states, each state within ``lo[i]..hi[i]``
+    and each control within its limits."""
+    import numpy as np
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    fin = dict(allow_nan=False, allow_infinity=False)
+    states = st.tuples(*[st.floats(a, b, **fin) for a, b in zip(lo, hi)])
+    ctrls = st.tuples(*[st.floats(a, b, **fin) for a, b in zip(plant.u_min, plant.u_max)])
+
+    @settings(max_examples=examples, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+    @given(states, ctrls)
+    def check(xs, us):
+        assert_back_ends_agree(plant, back_ends, np.array(xs), np.array(us), compared, atol_deriv=1e-10)
+
+    check()

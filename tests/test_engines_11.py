@@ -19,9 +19,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import MINI, MINI_ENGINE, assert_back_ends_agree
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
+from conftest import MINI, MINI_ENGINE, assert_back_ends_agree, assert_back_ends_agree_at_single_states
 
 from acdef.backends import backend
 from acdef.backends.cache import find_compiler
@@ -253,18 +251,9 @@ def test_back_ends_agree_on_placed_engines_in_batches(placed_back_ends):
 
 def test_back_ends_agree_on_placed_engines_at_single_states(placed_back_ends):
     plant, bes = placed_back_ends
-    fin = dict(allow_nan=False, allow_infinity=False)
     lo = [5, -0.9, -0.8, -4, -1.5, -4, -3, -3, -3, -1e5, -1e5, -8000, -20, -20, -30]
     hi = [2500, 1.6, 0.8, 4, 1.5, 4, 3, 3, 3, 1e5, 1e5, 60000, 130, 130, 30]
-    states = st.tuples(*[st.floats(a, b, **fin) for a, b in zip(lo, hi)])
-    ctrls = st.tuples(*[st.floats(a, b, **fin) for a, b in zip(plant.u_min, plant.u_max)])
-
-    @settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-    @given(states, ctrls)
-    def check(xs, us):
-        x, u = np.array(xs), np.array(us)
-        assert_back_ends_agree(plant, bes, x, u, COMPARED, atol_deriv=1e-10)
-    check()
+    assert_back_ends_agree_at_single_states(plant, bes, lo, hi, COMPARED)
 
 
 # -- each engine's own angular momentum (item 4b) ------------------------------------------------

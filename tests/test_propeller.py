@@ -22,9 +22,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import MINI, assert_back_ends_agree
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
+from conftest import MINI, assert_back_ends_agree, assert_back_ends_agree_at_single_states
 
 from acdef.backends import backend
 from acdef.backends.cache import find_compiler
@@ -379,15 +377,7 @@ def test_back_ends_agree_on_propeller_engines(back_ends):
 
 def test_back_ends_agree_on_propeller_engines_at_single_states(back_ends):
     plant, bes = back_ends
-    fin = dict(allow_nan=False, allow_infinity=False)
     bounds = {"vt": (1, 600), "alpha": (-0.9, 1.6), "beta": (-0.8, 0.8), "p": (-3, 3), "q": (-3, 3), "r": (-3, 3),
               "h": (-1000, 30000), "power": (0, 100), "rpm": (0, 3500)}
-    states = st.tuples(*[st.floats(*bounds.get(n, (-2, 2)), **fin) for n in plant.state_names])
-    ctrls = st.tuples(*[st.floats(a, b, **fin) for a, b in zip(plant.u_min, plant.u_max)])
-
-    @settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-    @given(states, ctrls)
-    def check(xs, us):
-        x, u = np.array(xs), np.array(us)
-        assert_back_ends_agree(plant, bes, x, u, COMPARED, atol_deriv=1e-10)
-    check()
+    lo, hi = zip(*[bounds.get(n, (-2, 2)) for n in plant.state_names])
+    assert_back_ends_agree_at_single_states(plant, bes, lo, hi, COMPARED)
